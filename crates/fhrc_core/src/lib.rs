@@ -1,0 +1,7 @@
+//! fhrc_core: the algorithms of forceful human-robot collaboration planning.
+//!
+//! No ROS, no threads, no I/O beyond parsing configuration text handed in by the caller;
+//! every random procedure takes an explicit RNG or seed. Modules follow the thesis:
+//! [`task`] (chapter 3 and section 4.1: forceful operations, the conic model, task patterns).
+
+pub mod task;

@@ -1,0 +1,153 @@
+//! Drilling task patterns: a drilling grid and drilling & cutting (thesis §5.3.1, Fig. 5.12).
+
+use nalgebra::{Point2, Vector2};
+use rand::Rng;
+use serde::{Deserialize, Serialize};
+
+use super::board::{
+    Board, bad_pattern, board_task, cuts_on_top, pushes_on_top, require_count, require_positive,
+};
+use super::paths::{random_angle, random_point, random_segment_end, segment_samples};
+use super::puncturing::MAX_PLACEMENT_ATTEMPTS;
+use crate::task::error::TaskError;
+use crate::task::forceful_task::ForcefulTask;
+use crate::task::operation::OperationType;
+
+/// A drilling grid: `rows x columns` holes centred on the board (default 3 x 3 = 9, cf. the 20
+/// drillings "evenly distributed on the object surface" of thesis §4.4.2).
+#[derive(Debug, Clone, Copy, PartialEq, Serialize, Deserialize)]
+#[serde(default, deny_unknown_fields)]
+pub struct DrillingGrid {
+    /// The board.
+    pub board: Board,
+    /// Rows (along y), default 3.
+    pub rows: usize,
+    /// Columns (along x), default 3.
+    pub columns: usize,
+    /// Hole spacing along x and y, m (default 0.15, 0.10).
+    pub spacing: [f64; 2],
+}
+
+impl Default for DrillingGrid {
+    fn default() -> Self {
+        Self {
+            board: Board::default(),
+            rows: 3,
+            columns: 3,
+            spacing: [0.15, 0.10],
+        }
+    }
+}
+
+impl DrillingGrid {
+    /// The task: holes row by row (along +x within a row, rows along +y).
+    pub fn generate(&self) -> Result<ForcefulTask, TaskError> {
+        self.board.check()?;
+        require_count("rows", self.rows, 1)?;
+        require_count("columns", self.columns, 1)?;
+        require_count("rows", self.rows * self.columns, 1)?;
+        require_positive("spacing[0]", self.spacing[0])?;
+        require_positive("spacing[1]", self.spacing[1])?;
+        let span = Vector2::new(
+            self.spacing[0] * (self.columns - 1) as f64,
+            self.spacing[1] * (self.rows - 1) as f64,
+        );
+        self.board
+            .require_within(&Point2::origin(), &(span / 2.0), "spacing")?;
+        let holes: Vec<Point2<f64>> = (0..self.rows)
+            .flat_map(|row| (0..self.columns).map(move |column| (row, column)))
+            .map(|(row, column)| {
+                Point2::new(
+                    self.spacing[0] * column as f64,
+                    self.spacing[1] * row as f64,
+                ) - span / 2.0
+            })
+            .collect();
+        let operations =
+            pushes_on_top(OperationType::Drilling, self.board.top_z(), &holes, "drill");
+        let description = format!("Drilling grid: {} x {} holes", self.rows, self.columns);
+        Ok(board_task(
+            "drilling_grid",
+            description,
+            self.board.object(),
+            operations,
+        ))
+    }
+}
+
+/// Drilling & cutting: `drill_count` drillings at random points, then a straight cutting subsequence
+/// of `cut_count` cuts along a random segment (thesis §5.3.1, Fig. 5.12: four drillings and a
+/// subsequence of cuttings).
+#[derive(Debug, Clone, Copy, PartialEq, Serialize, Deserialize)]
+#[serde(default, deny_unknown_fields)]
+pub struct DrillingAndCutting {
+    /// The board.
+    pub board: Board,
+    /// Number of drilling operations (default 4).
+    pub drill_count: usize,
+    /// Number of cutting operations (default 10; the thesis does not give the number).
+    pub cut_count: usize,
+    /// Shortest cut, m (default 0.15).
+    pub min_cut_length: f64,
+}
+
+impl Default for DrillingAndCutting {
+    fn default() -> Self {
+        Self {
+            board: Board::default(),
+            drill_count: 4,
+            cut_count: 10,
+            min_cut_length: 0.15,
+        }
+    }
+}
+
+impl DrillingAndCutting {
+    /// A random drilling & cutting task drawn from `rng`.
+    pub fn generate(&self, rng: &mut impl Rng) -> Result<ForcefulTask, TaskError> {
+        self.board.check()?;
+        require_count("drill_count", self.drill_count, 1)?;
+        require_count("cut_count", self.cut_count, 1)?;
+        require_positive("min_cut_length", self.min_cut_length)?;
+        let half = self.board.usable_half_extents();
+        let holes: Vec<Point2<f64>> = (0..self.drill_count)
+            .map(|_| random_point(rng, &half))
+            .collect();
+        let (start, end) = self.random_cut(rng, &half)?;
+        let top = self.board.top_z();
+        let mut operations = pushes_on_top(OperationType::Drilling, top, &holes, "drill");
+        operations.extend(cuts_on_top(
+            top,
+            &segment_samples(&start, &end, self.cut_count),
+            "cut",
+        ));
+        let description = format!(
+            "Drilling and cutting: {} drillings then {} cuts along a straight line (thesis §5.3.1, Fig. 5.12)",
+            self.drill_count, self.cut_count
+        );
+        Ok(board_task(
+            "drilling_and_cutting",
+            description,
+            self.board.object(),
+            operations,
+        ))
+    }
+
+    fn random_cut(
+        &self,
+        rng: &mut impl Rng,
+        half: &Vector2<f64>,
+    ) -> Result<(Point2<f64>, Point2<f64>), TaskError> {
+        for _ in 0..MAX_PLACEMENT_ATTEMPTS {
+            let start = random_point(rng, half);
+            let angle = random_angle(rng);
+            if let Some(end) = random_segment_end(rng, &start, angle, self.min_cut_length, half) {
+                return Ok((start, end));
+            }
+        }
+        Err(bad_pattern(
+            "min_cut_length",
+            "no cut this long fits on the board",
+        ))
+    }
+}

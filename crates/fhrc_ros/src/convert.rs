@@ -1,0 +1,7 @@
+//! Conversions between `fhrc_msgs` and `fhrc_core` types. Message input is checked on the way in
+//! (finite numbers, unit quaternions, known enums) with errors that name the offending field.
+pub mod geometry;
+pub mod task;
+
+pub use geometry::*;
+pub use task::*;

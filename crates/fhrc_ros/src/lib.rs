@@ -1,0 +1,17 @@
+//! The ROS 2 glue shared by every fhrc node (ros2-client over RustDDS).
+//!
+//! - [`startup`]: command-line arguments, one Context per node, discovery range, clean shutdown;
+//! - [`qos`]: the QoS profiles, set explicitly on both ends;
+//! - [`service`]: service servers and clients with timeouts and retries;
+//! - [`config`]: YAML configuration with `--set key=value` overrides;
+//! - [`names`]: the topic, service and action names of the ROS graph;
+//! - [`convert`]: `fhrc_msgs` <-> `fhrc_core` conversions, with errors that name the field.
+
+pub mod config;
+pub mod convert;
+pub mod names;
+pub mod qos;
+pub mod service;
+pub mod startup;
+
+pub use startup::{NodeArgs, RosNode, StartError};

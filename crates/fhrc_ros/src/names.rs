@@ -1,0 +1,27 @@
+//! Names of the ROS graph (ARCHITECTURE.md §2). Everything of fhrc lives under `/fhrc`.
+
+/// ForcefulTask in: people and the console publish tasks here.
+pub const TASK: &str = "/fhrc/task";
+/// TaskStatus out: ACCEPTED / REJECTED and later states.
+pub const TASK_STATUS: &str = "/fhrc/task_status";
+/// ModelledTask out, transient-local.
+pub const TASKS: &str = "/fhrc/tasks";
+/// GetTask service.
+pub const GET_TASK: &str = "/fhrc/get_task";
+/// CheckStability service.
+pub const CHECK_STABILITY: &str = "/fhrc/check_stability";
+/// PlanTask service.
+pub const PLAN: &str = "/fhrc/plan";
+/// PlanProgress topic.
+pub const PLAN_PROGRESS: &str = "/fhrc/plan_progress";
+/// OperatorCommand topic.
+pub const OPERATOR: &str = "/fhrc/operator";
+
+/// Splits an absolute ROS name into (namespace, base name): `/fhrc/task` -> (`/fhrc`, `task`).
+pub fn split(name: &str) -> (&str, &str) {
+    match name.rsplit_once('/') {
+        Some(("", base)) => ("/", base),
+        Some((namespace, base)) => (namespace, base),
+        None => ("/", name),
+    }
+}
