@@ -40,18 +40,18 @@ pub fn workspace_root() -> PathBuf {
 /// Panics unless this process runs in a network namespace whose only interface is loopback, so
 /// no test can ever send DDS traffic to a real network.
 pub fn require_isolation() {
-    let interfaces: Vec<String> = std::fs::read_dir("/sys/class/net")
-        .map(|entries| {
-            entries
-                .filter_map(Result::ok)
-                .map(|e| e.file_name().to_string_lossy().into_owned())
-                .collect()
-        })
-        .unwrap_or_default();
+    let interfaces = network_interfaces();
     assert!(
-        interfaces.iter().all(|name| name == "lo"),
+        !interfaces.is_empty() && interfaces.iter().all(|name| name == "lo"),
         "system tests must run in a loopback-only network namespace (launch_scripts/isolated cargo test ...); interfaces here: {interfaces:?}"
     );
+}
+
+/// The network interfaces of this process's network namespace (`/proc/self/net/dev` is per
+/// namespace, unlike `/sys/class/net`).
+fn network_interfaces() -> Vec<String> {
+    let table = std::fs::read_to_string("/proc/self/net/dev").unwrap_or_default();
+    table.lines().skip(2).filter_map(|line| line.split(':').next()).map(|name| name.trim().to_string()).collect()
 }
 
 static NEXT_DOMAIN: AtomicU16 = AtomicU16::new(0);
@@ -82,7 +82,7 @@ impl NodeProcess {
             .args(args)
             .env("ROS_DOMAIN_ID", domain.to_string())
             .env("FHRC_CONFIG_DIR", workspace_root().join("config"))
-            .env("RUST_LOG", "info,rustdds=error,ros2_client=error")
+            .env("RUST_LOG", "info,rustdds=error,ros2_client=error,ros2_client::rosout=info")
             .stdin(Stdio::null())
             .stdout(Stdio::piped())
             .stderr(Stdio::piped());

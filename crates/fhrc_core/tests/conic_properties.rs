@@ -61,8 +61,9 @@ fn facet_normals(edges: &[Vector6<f64>]) -> Vec<Vector3<f64>> {
 proptest! {
     #[test]
     fn pyramid_contains_the_elliptic_cone(
-        model in model_strategy(), r in 0.0..=1.0f64, angle in 0.0..TAU, t in 0.0..10.0f64,
+        model in model_strategy(), r in prop_oneof![Just(1.0), 0.0..=1.0f64], angle in 0.0..TAU, t in 0.0..10.0f64,
     ) {
+        // r = 1 half the time: the cone's boundary, which an inscribed pyramid would not contain.
         let f = t * Vector3::new(model.fx * r * angle.cos(), model.fy * r * angle.sin(), model.fz);
         for normal in facet_normals(&primitive_wrenches(&model)) {
             prop_assert!(normal.dot(&f) >= -1e-9 * normal.norm() * f.norm().max(1.0), "force {f} outside facet {normal}");

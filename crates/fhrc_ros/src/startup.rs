@@ -100,10 +100,10 @@ pub fn localhost_only() -> bool {
 }
 
 /// Sets up logging to stdout once per process (`RUST_LOG` filters, default `info`; RustDDS's own
-/// chatter is kept at `warn`).
+/// chatter is kept at `error`: it warns on every datagram over 1500 bytes).
 pub fn init_logging() {
     let filter = tracing_subscriber::EnvFilter::try_from_default_env().unwrap_or_else(|_| {
-        tracing_subscriber::EnvFilter::new("info,rustdds=warn,ros2_client=warn")
+        tracing_subscriber::EnvFilter::new("info,rustdds=error,ros2_client=warn,ros2_client::rosout=info")
     });
     let _ = tracing_subscriber::fmt()
         .with_env_filter(filter)

@@ -35,7 +35,7 @@ pub async fn run(args: &NodeArgs) -> Result<(), StartError> {
     ));
     serve(&mut intake, &endpoints, &log).await;
     log.info("shutting down");
-    drop(endpoints);
+    drop((endpoints, log));
     ros.shutdown().await;
     Ok(())
 }

@@ -27,7 +27,7 @@ use super::operation::{MIN_PRIMITIVES, OperationModel};
 pub fn primitive_wrenches(model: &OperationModel) -> Vec<Vector6<f64>> {
     let n = model.n_primitives.max(MIN_PRIMITIVES);
     let half_step = PI / n as f64;
-    let radius = 1.0;
+    let radius = 1.0 / half_step.cos();
     (0..n)
         .map(|k| {
             let phi = half_step + 2.0 * half_step * k as f64;
