@@ -11,11 +11,12 @@ use std::time::{Duration, Instant};
 
 pub mod ros;
 
-/// The directory holding the workspace's binaries (`target/<profile>`), next to the test binary.
+/// The directory holding the workspace's binaries (`target/<profile>`): the test binary's
+/// directory, or its parent when the test binary lives in `deps/`.
 pub fn binary_dir() -> PathBuf {
     let exe = std::env::current_exe().expect("test executable path");
-    let deps = exe.parent().expect("deps directory");
-    deps.parent().expect("profile directory").to_path_buf()
+    let dir = exe.parent().expect("executable directory");
+    if dir.ends_with("deps") { dir.parent().expect("profile directory").to_path_buf() } else { dir.to_path_buf() }
 }
 
 /// The path of a workspace binary; panics with a hint when it has not been built.
@@ -81,6 +82,7 @@ impl NodeProcess {
         command
             .args(args)
             .env("ROS_DOMAIN_ID", domain.to_string())
+            .env("ROS_DISTRO", "jazzy")
             .env("FHRC_CONFIG_DIR", workspace_root().join("config"))
             .env("RUST_LOG", "info,rustdds=error,ros2_client=error,ros2_client::rosout=info")
             .stdin(Stdio::null())

@@ -77,28 +77,34 @@ fn naive_model_operation(
     })
 }
 
-/// Median wall time of `f` over `rounds` runs.
-fn median_time(rounds: usize, mut f: impl FnMut()) -> Duration {
-    let mut times: Vec<Duration> = (0..rounds)
-        .map(|_| {
-            let start = Instant::now();
-            f();
-            start.elapsed()
-        })
-        .collect();
-    times.sort();
-    times[rounds / 2]
+/// Median wall times of `a` and `b` over `rounds` interleaved runs (so machine load and clock
+/// changes hit both alike).
+fn interleaved_medians(
+    rounds: usize,
+    mut a: impl FnMut(),
+    mut b: impl FnMut(),
+) -> (Duration, Duration) {
+    let time = |f: &mut dyn FnMut()| {
+        let start = Instant::now();
+        f();
+        start.elapsed()
+    };
+    let (mut times_a, mut times_b): (Vec<Duration>, Vec<Duration>) =
+        (0..rounds).map(|_| (time(&mut a), time(&mut b))).unzip();
+    times_a.sort();
+    times_b.sort();
+    (times_a[rounds / 2], times_b[rounds / 2])
 }
 
 fn print_ratio(task: &ForcefulTask, library: &OperationLibrary) {
-    let optimised = median_time(300, || {
-        drop(black_box(model_task(black_box(task), library)))
-    });
-    let naive = median_time(300, || {
-        drop(black_box(naive_model_task(black_box(task), library)))
-    });
+    let (optimised, naive) = interleaved_medians(
+        2000,
+        || drop(black_box(model_task(black_box(task), library))),
+        || drop(black_box(naive_model_task(black_box(task), library))),
+    );
     println!(
-        "conic_expansion ({OPERATIONS} operations): model_task {optimised:?}, naive baseline {naive:?}, ratio naive/model_task = {:.2}",
+        "conic_expansion ({OPERATIONS} operations, interleaved medians): model_task {optimised:?}, \
+         naive baseline {naive:?}, ratio naive/model_task = {:.2}",
         naive.as_secs_f64() / optimised.as_secs_f64()
     );
 }

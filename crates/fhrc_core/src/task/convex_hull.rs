@@ -10,7 +10,7 @@ use std::collections::HashSet;
 
 use nalgebra::{Point3, Vector3};
 
-use super::error::{TaskError, require_finite};
+use super::error::{TaskError, require_finite_components};
 
 /// Most vertices accepted for a convex object (matches the ROS conversion's limit).
 pub const MAX_HULL_VERTICES: usize = 10_000;
@@ -303,12 +303,13 @@ fn check_vertex_set(points: &[Point3<f64>]) -> Result<(), TaskError> {
             "at most {MAX_HULL_VERTICES} vertices are accepted"
         )));
     }
-    for (i, p) in points.iter().enumerate() {
-        for (axis, value) in ["x", "y", "z"].into_iter().zip(p.iter()) {
-            require_finite(&format!("vertices[{i}].{axis}"), *value)?;
+    match points.iter().position(|p| !p.iter().all(|v| v.is_finite())) {
+        Some(i) => {
+            let components = points[i].iter().copied();
+            require_finite_components(&format!("vertices[{i}]"), ["x", "y", "z"], components)
         }
+        None => Ok(()),
     }
-    Ok(())
 }
 
 fn bad_vertices(reason: &str) -> TaskError {

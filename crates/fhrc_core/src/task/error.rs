@@ -214,6 +214,24 @@ pub(crate) fn require_finite(field: &str, value: f64) -> Result<(), TaskError> {
     }
 }
 
+/// Checks that every named component is finite; the error names `{parent}.{name}`. Formats the
+/// path only on failure (this runs for every operation).
+pub(crate) fn require_finite_components<const N: usize>(
+    parent: &str,
+    names: [&str; N],
+    values: impl IntoIterator<Item = f64>,
+) -> Result<(), TaskError> {
+    for (name, value) in names.into_iter().zip(values) {
+        if !value.is_finite() {
+            return Err(TaskError::NonFinite {
+                field: join_path(parent, name),
+                value,
+            });
+        }
+    }
+    Ok(())
+}
+
 /// `parent.child`, `parent[i]` for index children, and `parent` alone for an empty or root child.
 fn join_path(parent: &str, child: &str) -> String {
     if parent.is_empty() || parent == "." {

@@ -8,7 +8,7 @@ use nalgebra::{Point3, Vector2, Vector3};
 use serde::{Deserialize, Serialize};
 
 use super::convex_hull::{ConvexHull, bounding_box};
-use super::error::{TaskError, require_finite};
+use super::error::{TaskError, require_finite, require_finite_components};
 use super::limits::TaskLimits;
 
 /// Largest accepted Coulomb friction coefficient.
@@ -262,9 +262,8 @@ impl ObjectDescription {
         require_finite("friction", self.friction)?;
         let friction_ok = (0.0..=MAX_FRICTION).contains(&self.friction);
         require_in("friction", self.friction, friction_ok, "[0, 5]")?;
-        for (axis, value) in ["x", "y", "z"].into_iter().zip(self.centre_of_mass.iter()) {
-            require_finite(&format!("centre_of_mass.{axis}"), *value)?;
-        }
+        let centre = self.centre_of_mass.iter().copied();
+        require_finite_components("centre_of_mass", ["x", "y", "z"], centre)?;
         let shape = self
             .shape
             .prepare_within(limits)

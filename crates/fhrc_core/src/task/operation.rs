@@ -6,7 +6,7 @@ use std::str::FromStr;
 use nalgebra::Isometry3;
 use serde::{Deserialize, Serialize};
 
-use super::error::{TaskError, require_finite};
+use super::error::{TaskError, require_finite_components};
 
 /// The thesis' number of primitive forces `nF` (thesis §4.4.2: "we set nF = 4").
 pub const DEFAULT_PRIMITIVES: usize = 4;
@@ -149,45 +149,43 @@ impl OperationModel {
     ///
     /// Field paths are relative (`fz`); callers place them with [`TaskError::within`].
     pub fn validate(&self) -> Result<(), TaskError> {
-        for (field, value) in [
-            ("fz", self.fz),
-            ("fx", self.fx),
-            ("fy", self.fy),
-            ("tz", self.tz),
-        ] {
-            require_finite(field, value)?;
-        }
-        require(self.fz > 0.0, "fz", self.fz, "fz > 0")?;
-        require(self.fx >= 0.0, "fx", self.fx, "fx >= 0")?;
-        require(self.fy >= 0.0, "fy", self.fy, "fy >= 0")?;
+        let values = [self.fz, self.fx, self.fy, self.tz];
+        require_finite_components("", ["fz", "fx", "fy", "tz"], values)?;
+        require(self.fz > 0.0, "fz", self.fz, || "fz > 0".to_owned())?;
+        require(self.fx >= 0.0, "fx", self.fx, || "fx >= 0".to_owned())?;
+        require(self.fy >= 0.0, "fy", self.fy, || "fy >= 0".to_owned())?;
         let n = self.n_primitives;
-        let range = format!("{MIN_PRIMITIVES} <= n_primitives <= {MAX_PRIMITIVES}");
-        require(
-            (MIN_PRIMITIVES..=MAX_PRIMITIVES).contains(&n),
-            "n_primitives",
-            n as f64,
-            &range,
-        )
+        let in_range = (MIN_PRIMITIVES..=MAX_PRIMITIVES).contains(&n);
+        require(in_range, "n_primitives", n as f64, || {
+            format!("{MIN_PRIMITIVES} <= n_primitives <= {MAX_PRIMITIVES}")
+        })
     }
 
     /// Checks that no force component exceeds `max_force` (N).
     pub fn validate_force_limit(&self, max_force: f64) -> Result<(), TaskError> {
-        let requirement = format!("<= max_force ({max_force} N)");
         for (field, value) in [("fz", self.fz), ("fx", self.fx), ("fy", self.fy)] {
-            require(value <= max_force, field, value, &requirement)?;
+            require(value <= max_force, field, value, || {
+                format!("<= max_force ({max_force} N)")
+            })?;
         }
         Ok(())
     }
 }
 
-fn require(ok: bool, field: &str, value: f64, requirement: &str) -> Result<(), TaskError> {
+/// A `BadModel` error unless `ok`; the requirement text is built only on failure.
+fn require(
+    ok: bool,
+    field: &str,
+    value: f64,
+    requirement: impl FnOnce() -> String,
+) -> Result<(), TaskError> {
     if ok {
         Ok(())
     } else {
         Err(TaskError::BadModel {
             field: field.to_owned(),
             value,
-            requirement: requirement.to_owned(),
+            requirement: requirement(),
         })
     }
 }

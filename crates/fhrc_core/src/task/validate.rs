@@ -2,7 +2,7 @@
 
 use nalgebra::{Isometry3, Point3};
 
-use super::error::{TaskError, require_finite};
+use super::error::{TaskError, require_finite_components};
 use super::forceful_task::ForcefulTask;
 use super::library::OperationLibrary;
 use super::limits::TaskLimits;
@@ -70,16 +70,10 @@ fn check_operation(
 /// Checks that the pose's translation and quaternion are finite and the quaternion can be normalised.
 /// Field paths are relative (`translation.x`, `rotation.w`).
 pub(crate) fn check_pose(pose: &Isometry3<f64>) -> Result<(), TaskError> {
-    for (axis, value) in ["x", "y", "z"]
-        .into_iter()
-        .zip(pose.translation.vector.iter())
-    {
-        require_finite(&format!("translation.{axis}"), *value)?;
-    }
+    let translation = pose.translation.vector.iter().copied();
+    require_finite_components("translation", ["x", "y", "z"], translation)?;
     let q = pose.rotation.quaternion();
-    for (axis, value) in ["x", "y", "z", "w"].into_iter().zip(q.coords.iter()) {
-        require_finite(&format!("rotation.{axis}"), *value)?;
-    }
+    require_finite_components("rotation", ["x", "y", "z", "w"], q.coords.iter().copied())?;
     let norm = q.norm();
     if norm > 1e-9 {
         Ok(())
