@@ -156,6 +156,14 @@ impl NodeProcess {
         })
     }
 
+    /// Kills the process at once (SIGKILL), as a crash would.
+    pub fn kill(mut self) {
+        if let Some(mut child) = self.child.take() {
+            let _ = child.kill();
+            let _ = child.wait();
+        }
+    }
+
     /// Waits for the process to exit by itself.
     pub fn wait(mut self, timeout: Duration) -> ExitStatus {
         let mut child = self.child.take().expect("child");

@@ -5,7 +5,7 @@ use fhrc_msgs::geometry_msgs::{Point, Pose, Quaternion};
 use fhrc_msgs::msg::{
     ForcefulOperation, ForcefulTask, ObjectDescription, OperationModel, TaskStatus,
 };
-use fhrc_system_tests::ros::{TaskClient, publish_garbage};
+use fhrc_system_tests::ros::{TaskClient, late_subscriber_receives, publish_garbage};
 use fhrc_system_tests::{NodeProcess, fresh_domain, require_isolation, run_to_end, workspace_root};
 
 const STOP: Duration = Duration::from_secs(10);
@@ -203,4 +203,20 @@ async fn restarted_intake_still_serves_a_persisted_task() {
         "{output}"
     );
     assert!(restarted.stop(STOP).success());
+}
+
+#[tokio::test(flavor = "multi_thread", worker_threads = 2)]
+async fn planner_started_later_still_receives_the_modelled_task() {
+    require_isolation();
+    let domain = fresh_domain();
+    let store = tempfile::tempdir().unwrap();
+    let intake = start_intake(domain, store.path(), &[]);
+    let client = TaskClient::connect(domain).await;
+    assert_eq!(client.submit(drilling_task("for-the-planner")).await.state, TaskStatus::STATE_ACCEPTED);
+    client.close().await;
+    let task = late_subscriber_receives(domain, "for-the-planner").await;
+    assert_eq!(task.operations.len(), 1);
+    assert_eq!(task.operations[0].primitives_tool.len(), 4, "the conic model gives nF = 4 primitive wrenches");
+    assert!((task.operations[0].operation.model.fz - 19.0).abs() < 1e-12, "drilling model of the thesis");
+    assert!(intake.stop(STOP).success());
 }
