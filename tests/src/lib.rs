@@ -16,7 +16,11 @@ pub mod ros;
 pub fn binary_dir() -> PathBuf {
     let exe = std::env::current_exe().expect("test executable path");
     let dir = exe.parent().expect("executable directory");
-    if dir.ends_with("deps") { dir.parent().expect("profile directory").to_path_buf() } else { dir.to_path_buf() }
+    if dir.ends_with("deps") {
+        dir.parent().expect("profile directory").to_path_buf()
+    } else {
+        dir.to_path_buf()
+    }
 }
 
 /// The path of a workspace binary; panics with a hint when it has not been built.
@@ -52,7 +56,12 @@ pub fn require_isolation() {
 /// namespace, unlike `/sys/class/net`).
 fn network_interfaces() -> Vec<String> {
     let table = std::fs::read_to_string("/proc/self/net/dev").unwrap_or_default();
-    table.lines().skip(2).filter_map(|line| line.split(':').next()).map(|name| name.trim().to_string()).collect()
+    table
+        .lines()
+        .skip(2)
+        .filter_map(|line| line.split(':').next())
+        .map(|name| name.trim().to_string())
+        .collect()
 }
 
 static NEXT_DOMAIN: AtomicU16 = AtomicU16::new(0);
@@ -84,7 +93,10 @@ impl NodeProcess {
             .env("ROS_DOMAIN_ID", domain.to_string())
             .env("ROS_DISTRO", "jazzy")
             .env("FHRC_CONFIG_DIR", workspace_root().join("config"))
-            .env("RUST_LOG", "info,rustdds=error,ros2_client=error,ros2_client::rosout=info")
+            .env(
+                "RUST_LOG",
+                "info,rustdds=error,ros2_client=error,ros2_client::rosout=info",
+            )
             .stdin(Stdio::null())
             .stdout(Stdio::piped())
             .stderr(Stdio::piped());

@@ -141,12 +141,20 @@ pub async fn publish_garbage(domain: u16) {
 /// first modelled task with id `id`.
 pub async fn late_subscriber_receives(domain: u16, id: &str) -> fhrc_msgs::msg::ModelledTask {
     use fhrc_msgs::msg::ModelledTask;
-    let mut ros = RosNode::start(&node_args(domain), "system_test_late_planner").expect("late node");
+    let mut ros =
+        RosNode::start(&node_args(domain), "system_test_late_planner").expect("late node");
     let topic = ros
         .node
-        .create_topic(&ros_name(names::TASKS).unwrap(), fhrc_msgs::message_type_name::<ModelledTask>(), &qos::latched())
+        .create_topic(
+            &ros_name(names::TASKS).unwrap(),
+            fhrc_msgs::message_type_name::<ModelledTask>(),
+            &qos::latched(),
+        )
         .unwrap();
-    let tasks = ros.node.create_subscription::<ModelledTask>(&topic, None).unwrap();
+    let tasks = ros
+        .node
+        .create_subscription::<ModelledTask>(&topic, None)
+        .unwrap();
     let found = tokio::time::timeout(Duration::from_secs(15), async {
         loop {
             if let Ok((task, _)) = tasks.async_take().await

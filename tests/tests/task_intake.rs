@@ -212,11 +212,21 @@ async fn planner_started_later_still_receives_the_modelled_task() {
     let store = tempfile::tempdir().unwrap();
     let intake = start_intake(domain, store.path(), &[]);
     let client = TaskClient::connect(domain).await;
-    assert_eq!(client.submit(drilling_task("for-the-planner")).await.state, TaskStatus::STATE_ACCEPTED);
+    assert_eq!(
+        client.submit(drilling_task("for-the-planner")).await.state,
+        TaskStatus::STATE_ACCEPTED
+    );
     client.close().await;
     let task = late_subscriber_receives(domain, "for-the-planner").await;
     assert_eq!(task.operations.len(), 1);
-    assert_eq!(task.operations[0].primitives_tool.len(), 4, "the conic model gives nF = 4 primitive wrenches");
-    assert!((task.operations[0].operation.model.fz - 19.0).abs() < 1e-12, "drilling model of the thesis");
+    assert_eq!(
+        task.operations[0].primitives_tool.len(),
+        4,
+        "the conic model gives nF = 4 primitive wrenches"
+    );
+    assert!(
+        (task.operations[0].operation.model.fz - 19.0).abs() < 1e-12,
+        "drilling model of the thesis"
+    );
     assert!(intake.stop(STOP).success());
 }

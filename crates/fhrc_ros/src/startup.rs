@@ -103,7 +103,9 @@ pub fn localhost_only() -> bool {
 /// chatter is kept at `error`: it warns on every datagram over 1500 bytes).
 pub fn init_logging() {
     let filter = tracing_subscriber::EnvFilter::try_from_default_env().unwrap_or_else(|_| {
-        tracing_subscriber::EnvFilter::new("info,rustdds=error,ros2_client=warn,ros2_client::rosout=info")
+        tracing_subscriber::EnvFilter::new(
+            "info,rustdds=error,ros2_client=warn,ros2_client::rosout=info",
+        )
     });
     let _ = tracing_subscriber::fmt()
         .with_env_filter(filter)

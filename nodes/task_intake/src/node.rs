@@ -48,7 +48,7 @@ fn build_intake(settings: &Settings, log: &NodeLog) -> Result<TaskIntake, StartE
     for warning in warnings {
         log.warn(&warning);
     }
-    Ok(TaskIntake::new(library, settings.limits.clone(), store))
+    Ok(TaskIntake::new(library, settings.limits, store))
 }
 
 fn load_library(settings: &Settings) -> Result<OperationLibrary, StartError> {

@@ -22,8 +22,17 @@ fn circular_cut(id: &str) -> ForcefulTask {
                 r#type: ForcefulOperation::TYPE_PUNCTURING,
                 name: format!("p{k}"),
                 pose: Pose {
-                    position: Point { x: 0.1 * angle.cos(), y: 0.1 * angle.sin(), z: 0.01 },
-                    orientation: Quaternion { x: 1.0, y: 0.0, z: 0.0, w: 0.0 },
+                    position: Point {
+                        x: 0.1 * angle.cos(),
+                        y: 0.1 * angle.sin(),
+                        z: 0.01,
+                    },
+                    orientation: Quaternion {
+                        x: 1.0,
+                        y: 0.0,
+                        z: 0.0,
+                        w: 0.0,
+                    },
                 },
                 use_default_model: true,
                 ..Default::default()
@@ -51,19 +60,30 @@ fn percentile(sorted: &[f64], p: f64) -> f64 {
 fn summary(name: &str, mut micros: Vec<f64>) -> (f64, f64) {
     micros.sort_by(f64::total_cmp);
     let (median, p99) = (percentile(&micros, 0.5), percentile(&micros, 0.99));
-    println!("| {name:<40} | {:>6} | {median:>10.0} | {p99:>10.0} |", micros.len());
+    println!(
+        "| {name:<40} | {:>6} | {median:>10.0} | {p99:>10.0} |",
+        micros.len()
+    );
     (median, p99)
 }
 
 #[tokio::main]
 async fn main() {
     require_isolation();
-    let samples: usize = std::env::args().nth(1).and_then(|s| s.parse().ok()).unwrap_or(200);
+    let samples: usize = std::env::args()
+        .nth(1)
+        .and_then(|s| s.parse().ok())
+        .unwrap_or(200);
     let domain = fresh_domain();
     let store = tempfile::tempdir().unwrap();
     let store_arg = format!("store_dir={}", store.path().display());
     let history_arg = format!("history={}", samples + 10);
-    let intake = NodeProcess::spawn("task_intake", &["--set", &store_arg, "--set", &history_arg], domain, &[]);
+    let intake = NodeProcess::spawn(
+        "task_intake",
+        &["--set", &store_arg, "--set", &history_arg],
+        domain,
+        &[],
+    );
     intake.wait_ready();
     let mut client = TaskClient::connect(domain).await;
 
@@ -76,23 +96,45 @@ async fn main() {
     }
 
     let ros = client.ros.as_mut().unwrap();
-    let get_task = create_client::<GetTaskRequest, GetTaskResponse>(&mut ros.node, ros.mapping, names::GET_TASK).unwrap();
-    let options = CallOptions { attempt_timeout: Duration::from_secs(2), ..CallOptions::default() };
-    call(&ros.node, &get_task, GetTaskRequest::default(), options).await.unwrap();
+    let get_task = create_client::<GetTaskRequest, GetTaskResponse>(
+        &mut ros.node,
+        ros.mapping,
+        names::GET_TASK,
+    )
+    .unwrap();
+    let options = CallOptions {
+        attempt_timeout: Duration::from_secs(2),
+        ..CallOptions::default()
+    };
+    call(&ros.node, &get_task, GetTaskRequest::default(), options)
+        .await
+        .unwrap();
     let mut service_rtt = Vec::with_capacity(samples);
     for _ in 0..samples {
         let started = Instant::now();
-        let reply = get_task.async_call_service(GetTaskRequest { task_id: "latency-0".into() }).await.unwrap();
+        let reply = get_task
+            .async_call_service(GetTaskRequest {
+                task_id: "latency-0".into(),
+            })
+            .await
+            .unwrap();
         service_rtt.push(started.elapsed().as_secs_f64() * 1e6);
         assert!(reply.found);
     }
 
     println!("\ntask_intake latency, two processes over DDS (loopback), 20-operation task, µs");
-    println!("| {:<40} | {:>6} | {:>10} | {:>10} |", "measure", "n", "median", "p99");
+    println!(
+        "| {:<40} | {:>6} | {:>10} | {:>10} |",
+        "measure", "n", "median", "p99"
+    );
     println!("|{:-<42}|{:-<8}|{:-<12}|{:-<12}|", "", "", "", "");
     let (median, p99) = summary("publish ForcefulTask -> TaskStatus", publish_to_status);
     let (base_median, base_p99) = summary("baseline: get_task service round trip", service_rtt);
-    println!("ratio to baseline: median {:.2}x, p99 {:.2}x", median / base_median, p99 / base_p99);
+    println!(
+        "ratio to baseline: median {:.2}x, p99 {:.2}x",
+        median / base_median,
+        p99 / base_p99
+    );
 
     drop(get_task);
     client.close().await;
