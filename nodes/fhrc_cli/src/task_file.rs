@@ -69,3 +69,50 @@ pub fn pattern_from_args(name: &str, params: &[String]) -> Result<TaskPattern, S
     }
     serde_norway::from_value(Value::Mapping(map)).map_err(|e| format!("pattern {name}: {e}"))
 }
+
+#[cfg(test)]
+mod tests {
+    use super::*;
+
+    #[test]
+    fn pattern_file_takes_seed_id_and_description() {
+        let msg =
+            parse("pattern: random_puncturing\nseed: 4\nid: mine\ndescription: holes\n").unwrap();
+        assert_eq!(
+            (
+                msg.id.as_str(),
+                msg.description.as_str(),
+                msg.operations.len()
+            ),
+            ("mine", "holes", 10)
+        );
+        let again = parse("pattern: random_puncturing\nseed: 4\n").unwrap();
+        assert_eq!(
+            again.operations, msg.operations,
+            "the same seed gives the same task"
+        );
+    }
+
+    #[test]
+    fn whole_message_file_keeps_a_nan_for_the_intake_to_reject() {
+        let text = std::fs::read_to_string(concat!(
+            env!("CARGO_MANIFEST_DIR"),
+            "/../../config/tasks/bad_nan_force.yaml"
+        ))
+        .unwrap();
+        let msg = parse(&text).unwrap();
+        assert!(msg.operations[0].model.fz.is_nan());
+    }
+
+    #[test]
+    fn unknown_pattern_is_an_error_that_names_it() {
+        let error = parse("pattern: spiral_cut\n").unwrap_err();
+        assert!(error.contains("spiral_cut"), "{error}");
+    }
+
+    #[test]
+    fn pattern_parameters_from_the_command_line_are_typed() {
+        let pattern = pattern_from_args("circular_cut", &["count=12".into()]).unwrap();
+        assert_eq!(from_pattern(&pattern, 0).unwrap().operations.len(), 12);
+    }
+}

@@ -155,3 +155,99 @@ fn rejected_status(id: &str, error: &ConversionError) -> TaskStatus {
         message: format!("rejected {id}: {}", error.message),
     }
 }
+
+#[cfg(test)]
+mod tests {
+    use super::*;
+    use fhrc_core::task::TaskPattern;
+    use fhrc_ros::convert::task_to_msg;
+
+    fn intake() -> (TaskIntake, tempfile::TempDir) {
+        let dir = tempfile::tempdir().unwrap();
+        let (store, _) = TaskStore::open(dir.path(), 10).unwrap();
+        (
+            TaskIntake::new(OperationLibrary::thesis(), TaskLimits::default(), store),
+            dir,
+        )
+    }
+
+    fn circular_cut() -> ForcefulTask {
+        let pattern = TaskPattern::from_name("circular_cut").unwrap();
+        task_to_msg(&pattern.generate(0).unwrap(), Header::default())
+    }
+
+    #[test]
+    fn task_without_id_is_accepted_under_a_generated_id() {
+        let (mut intake, _dir) = intake();
+        let mut task = circular_cut();
+        task.id.clear();
+        let outcome = intake.receive(&task);
+        assert_eq!(
+            outcome.status.state,
+            TaskStatus::STATE_ACCEPTED,
+            "{:?}",
+            outcome.status
+        );
+        assert_eq!(outcome.status.task_id, "task-1");
+        let modelled = outcome.accepted.unwrap();
+        assert_eq!(modelled.operations.len(), 20);
+        assert!(
+            modelled
+                .operations
+                .iter()
+                .all(|op| op.primitives_object.len() == 4 && !op.operation.use_default_model)
+        );
+    }
+
+    #[test]
+    fn taken_id_is_rejected_and_the_first_task_is_kept() {
+        let (mut intake, _dir) = intake();
+        let mut task = circular_cut();
+        task.id = "same".into();
+        assert_eq!(
+            intake.receive(&task).status.state,
+            TaskStatus::STATE_ACCEPTED
+        );
+        task.description = "second".into();
+        let status = intake.receive(&task).status;
+        assert_eq!(
+            (status.state, status.error_code, status.field.as_str()),
+            (TaskStatus::STATE_REJECTED, TaskStatus::ERROR_BAD_ID, "id")
+        );
+        assert_ne!(
+            intake
+                .get(&GetTaskRequest {
+                    task_id: "same".into()
+                })
+                .task
+                .description,
+            "second"
+        );
+    }
+
+    #[test]
+    fn id_with_a_path_separator_is_rejected() {
+        let (mut intake, _dir) = intake();
+        let mut task = circular_cut();
+        task.id = "../escape".into();
+        assert_eq!(
+            intake.receive(&task).status.error_code,
+            TaskStatus::ERROR_BAD_ID
+        );
+    }
+
+    #[test]
+    fn get_task_lists_ids_and_reports_unknown_ones() {
+        let (mut intake, _dir) = intake();
+        let mut task = circular_cut();
+        task.id = "one".into();
+        intake.receive(&task);
+        let listing = intake.get(&GetTaskRequest::default());
+        assert_eq!(listing.task_ids, ["one"]);
+        let missing = intake.get(&GetTaskRequest {
+            task_id: "two".into(),
+        });
+        assert_eq!(missing.error_code, GetTaskResponse::ERROR_NOT_FOUND);
+        assert!(!missing.found);
+    }
+}

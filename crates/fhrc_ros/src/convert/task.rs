@@ -346,3 +346,95 @@ pub fn modelled_task_to_msg(task: &CoreModelledTask, header: Header) -> Modelled
             .collect(),
     }
 }
+
+#[cfg(test)]
+mod tests {
+    use super::*;
+    use fhrc_core::task::TaskPattern;
+    use fhrc_msgs::geometry_msgs::Quaternion;
+
+    fn circular_cut_msg() -> ForcefulTask {
+        task_to_msg(
+            &TaskPattern::from_name("circular_cut")
+                .unwrap()
+                .generate(0)
+                .unwrap(),
+            Header::default(),
+        )
+    }
+
+    #[test]
+    fn task_round_trips_through_the_message() {
+        let core = TaskPattern::from_name("drilling_grid")
+            .unwrap()
+            .generate(0)
+            .unwrap();
+        let back = task_from_msg(
+            &task_to_msg(&core, Header::default()),
+            &TaskLimits::default(),
+        )
+        .unwrap();
+        assert_eq!(back.operations.len(), core.operations.len());
+        for (a, b) in back.operations.iter().zip(&core.operations) {
+            assert!((a.pose.translation.vector - b.pose.translation.vector).norm() < 1e-12);
+            assert!(a.pose.rotation.angle_to(&b.pose.rotation) < 1e-9);
+            assert_eq!(a.kind, b.kind);
+        }
+    }
+
+    #[test]
+    fn non_unit_quaternion_is_rejected_naming_the_orientation() {
+        let mut msg = circular_cut_msg();
+        msg.operations[2].pose.orientation = Quaternion {
+            x: 0.0,
+            y: 0.0,
+            z: 0.0,
+            w: 2.0,
+        };
+        let error = task_from_msg(&msg, &TaskLimits::default()).unwrap_err();
+        assert_eq!(error.field, "operations[2].pose.orientation");
+        assert_eq!(error.status_code(), TaskStatus::ERROR_BAD_QUATERNION);
+    }
+
+    #[test]
+    fn box_needs_three_dimensions() {
+        let mut msg = circular_cut_msg();
+        msg.object.dimensions = vec![0.6, 0.4];
+        let error = task_from_msg(&msg, &TaskLimits::default()).unwrap_err();
+        assert_eq!(
+            (error.field.as_str(), error.status_code()),
+            ("object.dimensions", TaskStatus::ERROR_BAD_OBJECT)
+        );
+    }
+
+    #[test]
+    fn unknown_shape_is_rejected() {
+        let mut msg = circular_cut_msg();
+        msg.object.shape = 9;
+        assert_eq!(
+            task_from_msg(&msg, &TaskLimits::default())
+                .unwrap_err()
+                .field,
+            "object.shape"
+        );
+    }
+
+    #[test]
+    fn huge_operation_count_is_rejected_before_conversion() {
+        let mut msg = circular_cut_msg();
+        msg.operations = vec![msg.operations[0].clone(); 5000];
+        let error = task_from_msg(&msg, &TaskLimits::default()).unwrap_err();
+        assert_eq!(error.status_code(), TaskStatus::ERROR_TOO_MANY_OPERATIONS);
+    }
+
+    #[test]
+    fn infinite_mass_names_the_field() {
+        let mut msg = circular_cut_msg();
+        msg.object.mass = f64::INFINITY;
+        let error = task_from_msg(&msg, &TaskLimits::default()).unwrap_err();
+        assert_eq!(
+            (error.field.as_str(), error.status_code()),
+            ("object.mass", TaskStatus::ERROR_NON_FINITE)
+        );
+    }
+}
