@@ -105,6 +105,27 @@ mod tests {
     }
 
     #[test]
+    fn every_example_task_file_parses_and_validates() {
+        use fhrc_core::task::{OperationLibrary, TaskLimits, validate_task};
+        let dir = concat!(env!("CARGO_MANIFEST_DIR"), "/../../config/tasks");
+        let mut checked = 0;
+        for entry in std::fs::read_dir(dir).unwrap() {
+            let path = entry.unwrap().path();
+            let msg = read(&path).unwrap();
+            let parsed = fhrc_ros::convert::task_from_msg(&msg, &TaskLimits::default());
+            let is_bad_example = path
+                .file_name()
+                .is_some_and(|n| n.to_string_lossy().starts_with("bad_"));
+            let valid = parsed.is_ok_and(|task| {
+                validate_task(&task, &OperationLibrary::thesis(), &TaskLimits::default()).is_ok()
+            });
+            assert_eq!(valid, !is_bad_example, "{}", path.display());
+            checked += 1;
+        }
+        assert!(checked >= 5);
+    }
+
+    #[test]
     fn unknown_pattern_is_an_error_that_names_it() {
         let error = parse("pattern: spiral_cut\n").unwrap_err();
         assert!(error.contains("spiral_cut"), "{error}");
