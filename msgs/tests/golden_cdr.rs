@@ -14,8 +14,8 @@ use std::fmt::Debug;
 
 use byteorder::LittleEndian;
 use fhrc_msgs::{
-    RosInterface, action, all_interfaces, baxter_core_msgs, builtin_interfaces, geometry_msgs, msg,
-    sensor_msgs, srv, std_msgs, tf2_msgs, trajectory_msgs, visualization_msgs,
+    RosInterface, action, all_interfaces, baxter_core_msgs, msg, sensor_msgs, srv, tf2_msgs,
+    trajectory_msgs, visualization_msgs,
 };
 use serde::Serialize;
 use serde::de::DeserializeOwned;
@@ -226,40 +226,10 @@ macro_rules! golden_types {
             })*
             None
         }
-
-        /// Every type `checker` knows.
-        fn checked_types() -> Vec<String> {
-            vec![$(full_name::<$ty>()),*]
-        }
     };
 }
 
-golden_types! {
-    builtin_interfaces::Time, builtin_interfaces::Duration,
-    std_msgs::Header, std_msgs::ColorRGBA, std_msgs::Bool,
-    geometry_msgs::Point, geometry_msgs::Quaternion, geometry_msgs::Vector3, geometry_msgs::Pose,
-    geometry_msgs::Wrench, geometry_msgs::Twist, geometry_msgs::Transform,
-    geometry_msgs::TransformStamped,
-    sensor_msgs::JointState, sensor_msgs::Image, sensor_msgs::CompressedImage,
-    trajectory_msgs::JointTrajectoryPoint, trajectory_msgs::JointTrajectory,
-    visualization_msgs::UVCoordinate, visualization_msgs::MeshFile, visualization_msgs::Marker,
-    visualization_msgs::MarkerArray,
-    tf2_msgs::TFMessage,
-    baxter_core_msgs::JointCommand, baxter_core_msgs::EndEffectorCommand,
-    baxter_core_msgs::EndEffectorState, baxter_core_msgs::EndpointState,
-    baxter_core_msgs::AssemblyState,
-    msg::OperationModel, msg::ForcefulOperation, msg::ObjectDescription, msg::ForcefulTask,
-    msg::ModelledOperation, msg::ModelledTask, msg::TaskStatus, msg::ContactRegion,
-    msg::Configuration, msg::GripperEvent, msg::PlanStep, msg::Transition,
-    msg::ManipulationPlan, msg::PlanProgress, msg::Person, msg::OperatorCommand,
-    msg::OperatorPrompt,
-    srv::GetTaskRequest, srv::GetTaskResponse,
-    srv::CheckStabilityRequest, srv::CheckStabilityResponse,
-    srv::PlanTaskRequest, srv::PlanTaskResponse,
-    srv::PlanRegraspRequest, srv::PlanRegraspResponse,
-    srv::OptimiseComfortRequest, srv::OptimiseComfortResponse,
-    action::ExecutePlanGoal, action::ExecutePlanResult, action::ExecutePlanFeedback,
-}
+fhrc_msgs::for_all_interfaces!(golden_types);
 
 /// Runs `check` on every entry; a type without a Rust mirror fails.
 fn check_all(which: Check) {
@@ -336,18 +306,6 @@ fn every_mirrored_interface_has_a_golden_entry() {
     assert!(
         missing.is_empty(),
         "mirrors without a golden entry (add them to generate_fixtures.py and regenerate): {missing:?}"
-    );
-}
-
-#[test]
-fn golden_checks_cover_every_mirror_in_all_interfaces() {
-    let checked: BTreeSet<String> = checked_types().into_iter().collect();
-    let registered: BTreeSet<String> = all_interfaces().iter().map(|i| i.full_name()).collect();
-    let unchecked: Vec<&String> = registered.difference(&checked).collect();
-    let unregistered: Vec<&String> = checked.difference(&registered).collect();
-    assert!(
-        unchecked.is_empty() && unregistered.is_empty(),
-        "golden_types! in this test and all_interfaces() differ: not checked {unchecked:?}, not registered {unregistered:?}"
     );
 }
 

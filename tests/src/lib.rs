@@ -10,6 +10,7 @@ use std::sync::{Arc, Mutex};
 use std::time::{Duration, Instant};
 
 pub mod ros;
+pub mod tasks;
 
 /// The directory holding the workspace's binaries (`target/<profile>`): the test binary's
 /// directory, or its parent when the test binary lives in `deps/`.

@@ -1,11 +1,10 @@
 //! System tests of task_intake: real processes over DDS in the isolated namespace.
 use std::time::Duration;
 
-use fhrc_msgs::geometry_msgs::{Point, Pose, Quaternion};
-use fhrc_msgs::msg::{
-    ForcefulOperation, ForcefulTask, ObjectDescription, OperationModel, TaskStatus,
-};
+use fhrc_msgs::geometry_msgs::Quaternion;
+use fhrc_msgs::msg::{OperationModel, TaskStatus};
 use fhrc_system_tests::ros::{TaskClient, late_subscriber_receives, publish_garbage};
+use fhrc_system_tests::tasks::drilling_task;
 use fhrc_system_tests::{NodeProcess, fresh_domain, require_isolation, run_to_end, workspace_root};
 
 const STOP: Duration = Duration::from_secs(10);
@@ -17,42 +16,6 @@ fn start_intake(domain: u16, store: &std::path::Path, extra: &[&str]) -> NodePro
     let node = NodeProcess::spawn("task_intake", &args, domain, &[]);
     node.wait_ready();
     node
-}
-
-/// A valid one-hole drilling task on a 0.6 x 0.4 x 0.02 m board.
-fn drilling_task(id: &str) -> ForcefulTask {
-    ForcefulTask {
-        id: id.into(),
-        description: "one hole".into(),
-        object: ObjectDescription {
-            name: "board".into(),
-            shape: ObjectDescription::SHAPE_BOX,
-            dimensions: vec![0.6, 0.4, 0.02],
-            mass: 0.5,
-            friction: 0.5,
-            ..Default::default()
-        },
-        operations: vec![ForcefulOperation {
-            r#type: ForcefulOperation::TYPE_DRILLING,
-            name: "hole".into(),
-            pose: Pose {
-                position: Point {
-                    x: 0.1,
-                    y: 0.05,
-                    z: 0.01,
-                },
-                orientation: Quaternion {
-                    x: 1.0,
-                    y: 0.0,
-                    z: 0.0,
-                    w: 0.0,
-                },
-            },
-            use_default_model: true,
-            model: OperationModel::default(),
-        }],
-        ..Default::default()
-    }
 }
 
 fn assert_rejected(status: &TaskStatus, code: u16, field: &str) {

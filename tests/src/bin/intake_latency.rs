@@ -6,52 +6,13 @@
 //! `launch_scripts/isolated target/release/intake_latency [samples]`
 use std::time::{Duration, Instant};
 
-use fhrc_msgs::geometry_msgs::{Point, Pose, Quaternion};
-use fhrc_msgs::msg::{ForcefulOperation, ForcefulTask, ObjectDescription, TaskStatus};
+use fhrc_msgs::msg::TaskStatus;
 use fhrc_msgs::srv::{GetTaskRequest, GetTaskResponse};
 use fhrc_ros::names;
 use fhrc_ros::service::{CallOptions, call, create_client};
 use fhrc_system_tests::ros::TaskClient;
+use fhrc_system_tests::tasks::puncture_circle;
 use fhrc_system_tests::{NodeProcess, fresh_domain, require_isolation};
-
-fn circular_cut(id: &str) -> ForcefulTask {
-    let operations = (0..20)
-        .map(|k| {
-            let angle = std::f64::consts::TAU * f64::from(k) / 20.0;
-            ForcefulOperation {
-                r#type: ForcefulOperation::TYPE_PUNCTURING,
-                name: format!("p{k}"),
-                pose: Pose {
-                    position: Point {
-                        x: 0.1 * angle.cos(),
-                        y: 0.1 * angle.sin(),
-                        z: 0.01,
-                    },
-                    orientation: Quaternion {
-                        x: 1.0,
-                        y: 0.0,
-                        z: 0.0,
-                        w: 0.0,
-                    },
-                },
-                use_default_model: true,
-                ..Default::default()
-            }
-        })
-        .collect();
-    ForcefulTask {
-        id: id.into(),
-        object: ObjectDescription {
-            name: "board".into(),
-            dimensions: vec![0.6, 0.4, 0.02],
-            mass: 0.5,
-            friction: 0.5,
-            ..Default::default()
-        },
-        operations,
-        ..Default::default()
-    }
-}
 
 fn percentile(sorted: &[f64], p: f64) -> f64 {
     sorted[((sorted.len() - 1) as f64 * p).round() as usize]
@@ -90,7 +51,9 @@ async fn main() {
     let mut publish_to_status = Vec::with_capacity(samples);
     for k in 0..samples {
         let started = Instant::now();
-        let status = client.submit(circular_cut(&format!("latency-{k}"))).await;
+        let status = client
+            .submit(puncture_circle(&format!("latency-{k}")))
+            .await;
         publish_to_status.push(started.elapsed().as_secs_f64() * 1e6);
         assert_eq!(status.state, TaskStatus::STATE_ACCEPTED, "{status:?}");
     }
