@@ -28,6 +28,7 @@ rosidl_generate_interfaces(${PROJECT_NAME}
   "msg/Person.msg"
   "msg/OperatorCommand.msg"
   "msg/OperatorPrompt.msg"
+  "msg/SimFault.msg"
   "srv/GetTask.srv"
   "srv/CheckStability.srv"
   "srv/PlanTask.srv"

@@ -106,6 +106,7 @@ macro_rules! for_all_interfaces {
             $crate::msg::Person,
             $crate::msg::OperatorCommand,
             $crate::msg::OperatorPrompt,
+            $crate::msg::SimFault,
             $crate::srv::GetTaskRequest,
             $crate::srv::GetTaskResponse,
             $crate::srv::CheckStabilityRequest,

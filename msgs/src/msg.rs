@@ -270,3 +270,19 @@ ros_interface! {
 
 /// The ROS package name of fhrc's own interfaces.
 pub const PACKAGE: &str = "fhrc_msgs";
+
+ros_interface! {
+    /// A fault injected into sim_baxter, on `/fhrc/sim/fault`.
+    #[derive(Default)]
+    pub struct SimFault("fhrc_msgs", "msg", "SimFault") {
+        pub fault: u8,
+        pub joint: String,
+        pub value: f64,
+    }
+    consts {
+        FAULT_CLEAR: u8 = 0,
+        FAULT_DROP_FEEDBACK: u8 = 1,
+        FAULT_FREEZE_JOINT: u8 = 2,
+        FAULT_TRACKING_OFFSET: u8 = 3,
+    }
+}
