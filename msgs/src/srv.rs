@@ -66,6 +66,8 @@ ros_interface! {
         pub margin: Vec<f64>,
         pub failing_primitive: Vec<i32>,
         pub problems_solved: u32,
+        pub activated: u32,
+        pub blocked: u32,
         pub solve_time: f64,
     }
     consts {

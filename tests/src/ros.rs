@@ -3,6 +3,7 @@ use std::time::Duration;
 
 use fhrc_msgs::msg::{ForcefulTask, TaskStatus};
 use fhrc_ros::startup::{MappingSetting, ros_name};
+use fhrc_ros::topics::{advertise, subscribe, subscribe_with};
 use fhrc_ros::{NodeArgs, RosNode, names, qos};
 use ros2_client::{Message, Publisher, Subscription};
 
@@ -31,27 +32,8 @@ impl TaskClient {
     /// Creates the node and its endpoints and waits for task_intake to match.
     pub async fn connect(domain: u16) -> Self {
         let mut ros = RosNode::start(&node_args(domain), "system_test_client").expect("test node");
-        let node = &mut ros.node;
-        let task_topic = node
-            .create_topic(
-                &ros_name(names::TASK).unwrap(),
-                fhrc_msgs::message_type_name::<ForcefulTask>(),
-                &qos::topic(),
-            )
-            .unwrap();
-        let status_topic = node
-            .create_topic(
-                &ros_name(names::TASK_STATUS).unwrap(),
-                fhrc_msgs::message_type_name::<TaskStatus>(),
-                &qos::topic(),
-            )
-            .unwrap();
-        let statuses = node
-            .create_subscription::<TaskStatus>(&status_topic, None)
-            .unwrap();
-        let publisher = node
-            .create_publisher::<ForcefulTask>(&task_topic, None)
-            .unwrap();
+        let statuses = subscribe::<TaskStatus>(&mut ros.node, names::TASK_STATUS).unwrap();
+        let publisher = advertise::<ForcefulTask>(&mut ros.node, names::TASK).unwrap();
         tokio::time::timeout(Duration::from_secs(15), async {
             publisher.wait_for_subscription(&ros.node).await;
             statuses.wait_for_publisher(&ros.node).await;
@@ -143,18 +125,8 @@ pub async fn late_subscriber_receives(domain: u16, id: &str) -> fhrc_msgs::msg::
     use fhrc_msgs::msg::ModelledTask;
     let mut ros =
         RosNode::start(&node_args(domain), "system_test_late_planner").expect("late node");
-    let topic = ros
-        .node
-        .create_topic(
-            &ros_name(names::TASKS).unwrap(),
-            fhrc_msgs::message_type_name::<ModelledTask>(),
-            &qos::latched(),
-        )
-        .unwrap();
-    let tasks = ros
-        .node
-        .create_subscription::<ModelledTask>(&topic, None)
-        .unwrap();
+    let tasks =
+        subscribe_with::<ModelledTask>(&mut ros.node, names::TASKS, qos::latched()).unwrap();
     let found = tokio::time::timeout(Duration::from_secs(15), async {
         loop {
             if let Ok((task, _)) = tasks.async_take().await
@@ -169,4 +141,81 @@ pub async fn late_subscriber_receives(domain: u16, id: &str) -> fhrc_msgs::msg::
     drop(tasks);
     ros.shutdown().await;
     found
+}
+
+/// A plain test node that can publish and subscribe any mirrored message on any topic, with the
+/// project's default topic QoS.
+#[allow(missing_debug_implementations)]
+pub struct TestNode {
+    ros: Option<RosNode>,
+}
+
+impl TestNode {
+    /// Starts a node named `name` on `domain`.
+    pub fn start(domain: u16, name: &str) -> Self {
+        Self {
+            ros: Some(RosNode::start(&node_args(domain), name).expect("test node")),
+        }
+    }
+
+    fn node(&mut self) -> &mut ros2_client::Node {
+        &mut self.ros.as_mut().expect("node").node
+    }
+
+    /// A publisher on `topic`.
+    pub fn publisher<T>(&mut self, topic: &str) -> Publisher<T>
+    where
+        T: Message + fhrc_msgs::RosInterface + serde::Serialize,
+    {
+        advertise(self.node(), topic).unwrap()
+    }
+
+    /// A subscription of `topic`.
+    pub fn subscription<T>(&mut self, topic: &str) -> Subscription<T>
+    where
+        T: Message + fhrc_msgs::RosInterface + serde::de::DeserializeOwned + 'static,
+    {
+        subscribe(self.node(), topic).unwrap()
+    }
+
+    /// Waits until `publisher` has matched a subscriber.
+    pub async fn wait_matched<T: serde::Serialize>(&self, publisher: &Publisher<T>) {
+        let node = &self.ros.as_ref().expect("node").node;
+        tokio::time::timeout(
+            Duration::from_secs(15),
+            publisher.wait_for_subscription(node),
+        )
+        .await
+        .expect("no subscriber matched within 15 s");
+        tokio::time::sleep(Duration::from_millis(200)).await;
+    }
+
+    /// Stops the node (drop its endpoints first).
+    pub async fn close(mut self) {
+        if let Some(ros) = self.ros.take() {
+            ros.shutdown().await;
+        }
+    }
+}
+
+/// The next sample of `subscription` for which `accept` returns `Some`, within `timeout`.
+pub async fn next_matching<T, R>(
+    subscription: &Subscription<T>,
+    timeout: Duration,
+    mut accept: impl FnMut(&T) -> Option<R>,
+) -> R
+where
+    T: Message + 'static,
+{
+    tokio::time::timeout(timeout, async {
+        loop {
+            if let Ok((sample, _)) = subscription.async_take().await
+                && let Some(result) = accept(&sample)
+            {
+                return result;
+            }
+        }
+    })
+    .await
+    .unwrap_or_else(|_| panic!("no matching sample within {timeout:?}"))
 }

@@ -2,6 +2,9 @@
 //!
 //! No ROS, no threads, no I/O beyond parsing configuration text handed in by the caller;
 //! every random procedure takes an explicit RNG or seed. Modules follow the thesis:
-//! [`task`] (chapter 3 and section 4.1: forceful operations, the conic model, task patterns).
+//! [`task`] (chapter 3 and section 4.1: forceful operations, the conic model, task patterns),
+//! [`robot`] (section 3.2: the URDF robot model, kinematics, inverse kinematics, gravity, collision).
 
+pub mod robot;
+pub mod stability;
 pub mod task;

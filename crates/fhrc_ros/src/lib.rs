@@ -4,6 +4,7 @@
 //! - [`qos`]: the QoS profiles, set explicitly on both ends;
 //! - [`service`]: service servers and clients with timeouts and retries;
 //! - [`config`]: YAML configuration with `--set key=value` overrides;
+//! - [`topics`]: typed publishers and subscriptions on absolute names;
 //! - [`names`]: the topic, service and action names of the ROS graph;
 //! - [`convert`]: `fhrc_msgs` <-> `fhrc_core` conversions, with errors that name the field.
 
@@ -13,5 +14,6 @@ pub mod names;
 pub mod qos;
 pub mod service;
 pub mod startup;
+pub mod topics;
 
 pub use startup::{NodeArgs, RosNode, StartError};

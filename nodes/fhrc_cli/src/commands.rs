@@ -6,8 +6,8 @@ use std::time::Duration;
 use fhrc_msgs::msg::{ForcefulTask, TaskStatus};
 use fhrc_msgs::srv::{GetTaskRequest, GetTaskResponse};
 use fhrc_ros::service::{CallOptions, call, create_client};
-use fhrc_ros::startup::ros_name;
-use fhrc_ros::{NodeArgs, RosNode, names, qos};
+use fhrc_ros::topics::{advertise, subscribe};
+use fhrc_ros::{NodeArgs, RosNode, names};
 
 use crate::task_file;
 
@@ -89,27 +89,10 @@ async fn publish_and_wait(
 ) -> Result<TaskStatus, String> {
     let mut ros = RosNode::start(args, &format!("fhrc_cli_{}", std::process::id()))
         .map_err(|e| e.to_string())?;
-    let node = &mut ros.node;
-    let status_topic = node
-        .create_topic(
-            &ros_name(names::TASK_STATUS).map_err(|e| e.to_string())?,
-            fhrc_msgs::message_type_name::<TaskStatus>(),
-            &qos::topic(),
-        )
-        .map_err(|e| format!("{e:?}"))?;
-    let task_topic = node
-        .create_topic(
-            &ros_name(names::TASK).map_err(|e| e.to_string())?,
-            fhrc_msgs::message_type_name::<ForcefulTask>(),
-            &qos::topic(),
-        )
-        .map_err(|e| format!("{e:?}"))?;
-    let statuses = node
-        .create_subscription::<TaskStatus>(&status_topic, None)
-        .map_err(|e| format!("{e:?}"))?;
-    let publisher = node
-        .create_publisher::<ForcefulTask>(&task_topic, None)
-        .map_err(|e| format!("{e:?}"))?;
+    let statuses =
+        subscribe::<TaskStatus>(&mut ros.node, names::TASK_STATUS).map_err(|e| e.to_string())?;
+    let publisher =
+        advertise::<ForcefulTask>(&mut ros.node, names::TASK).map_err(|e| e.to_string())?;
     let id = task.id.clone();
     let outcome = tokio::time::timeout(wait, async {
         publisher.wait_for_subscription(&ros.node).await;

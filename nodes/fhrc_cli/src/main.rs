@@ -1,6 +1,7 @@
 //! `fhrc`: the command-line tool for people. `fhrc task publish`, `fhrc task list`,
-//! `fhrc task patterns`.
+//! `fhrc task patterns`, `fhrc robot fk|ik`.
 mod commands;
+mod robot;
 mod task_file;
 
 use std::path::PathBuf;
@@ -22,6 +23,9 @@ enum Command {
     /// Forceful tasks.
     #[command(subcommand)]
     Task(TaskCommand),
+    /// Baxter's kinematics: gripper poses for joint angles and back (no ROS graph needed).
+    #[command(subcommand)]
+    Robot(robot::RobotCommand),
 }
 
 #[derive(Debug, Subcommand)]
@@ -84,6 +88,7 @@ async fn main() -> std::process::ExitCode {
             commands::list(&cli.node, id, timeout).await
         }
         Command::Task(TaskCommand::Patterns) => commands::patterns(),
+        Command::Robot(command) => robot::run(command),
     };
     match result {
         Ok(code) => code,

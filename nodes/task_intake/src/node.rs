@@ -2,7 +2,8 @@
 use fhrc_core::task::OperationLibrary;
 use fhrc_msgs::msg::{ForcefulTask, ModelledTask, TaskStatus};
 use fhrc_msgs::srv::{GetTaskRequest, GetTaskResponse};
-use fhrc_ros::startup::{NodeLog, StartError, entity_error, ros_name, shutdown_signal};
+use fhrc_ros::startup::{NodeLog, StartError, entity_error, shutdown_signal};
+use fhrc_ros::topics::{advertise, advertise_with, subscribe};
 use fhrc_ros::{NodeArgs, RosNode, config, names, qos, service};
 use ros2_client::{Node, Publisher, Server, Subscription};
 
@@ -70,38 +71,10 @@ fn create_endpoints(
     node: &mut Node,
     mapping: ros2_client::ServiceMapping,
 ) -> Result<Endpoints, StartError> {
-    let topic = |node: &mut Node, name: &str, type_name, qos| {
-        node.create_topic(&ros_name(name)?, type_name, &qos)
-            .map_err(|e| entity_error(name, e))
-    };
-    let task_topic = topic(
-        node,
-        names::TASK,
-        fhrc_msgs::message_type_name::<ForcefulTask>(),
-        qos::topic(),
-    )?;
-    let status_topic = topic(
-        node,
-        names::TASK_STATUS,
-        fhrc_msgs::message_type_name::<TaskStatus>(),
-        qos::topic(),
-    )?;
-    let tasks_topic = topic(
-        node,
-        names::TASKS,
-        fhrc_msgs::message_type_name::<ModelledTask>(),
-        qos::latched(),
-    )?;
     Ok(Endpoints {
-        tasks_in: node
-            .create_subscription(&task_topic, None)
-            .map_err(|e| entity_error(names::TASK, e))?,
-        status_out: node
-            .create_publisher(&status_topic, None)
-            .map_err(|e| entity_error(names::TASK_STATUS, e))?,
-        modelled_out: node
-            .create_publisher(&tasks_topic, None)
-            .map_err(|e| entity_error(names::TASKS, e))?,
+        tasks_in: subscribe(node, names::TASK)?,
+        status_out: advertise(node, names::TASK_STATUS)?,
+        modelled_out: advertise_with(node, names::TASKS, qos::latched())?,
         get_task: service::create_server(node, mapping, names::GET_TASK)?,
     })
 }

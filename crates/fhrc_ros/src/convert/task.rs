@@ -36,6 +36,10 @@ pub enum ConversionErrorKind {
     BadModel,
     /// A bad id or text field.
     BadId,
+    /// An unknown joint, frame or other name.
+    UnknownName,
+    /// A list of the wrong length.
+    WrongSize,
     /// An error found by the core's validation.
     Task(TaskErrorKind),
 }
@@ -76,6 +80,7 @@ impl ConversionError {
                 TaskStatus::ERROR_BAD_MODEL
             }
             K::BadId => TaskStatus::ERROR_BAD_ID,
+            K::UnknownName | K::WrongSize => TaskStatus::ERROR_INTERNAL,
             K::Task(TaskErrorKind::NoOperations) => TaskStatus::ERROR_NO_OPERATIONS,
             K::Task(TaskErrorKind::TooManyOperations) => TaskStatus::ERROR_TOO_MANY_OPERATIONS,
             K::Task(TaskErrorKind::OffSurface) => TaskStatus::ERROR_OFF_SURFACE,
@@ -243,6 +248,69 @@ pub fn operation_from_msg(
         pose,
         model,
     })
+}
+
+/// Converts a modelled operation; its primitive wrenches are taken from the message when it has
+/// them (checked finite), else expanded from its model (thesis 4.1.2).
+pub fn modelled_operation_from_msg(
+    msg: &ModelledOperation,
+    field: &str,
+) -> Result<CoreModelledOperation, ConversionError> {
+    let operation = operation_from_msg(&msg.operation, &format!("{field}.operation"))?;
+    let model = operation.model.ok_or_else(|| {
+        ConversionError::new(
+            ConversionErrorKind::BadModel,
+            &format!("{field}.operation.model"),
+            format!("{field}.operation needs its model (use_default_model false) in a modelled operation"),
+        )
+    })?;
+    model
+        .validate()
+        .map_err(|e| ConversionError::from(e.within(&format!("{field}.operation.model"))))?;
+    let primitives_tool =
+        wrenches_from_msgs(&msg.primitives_tool, &format!("{field}.primitives_tool"))?;
+    let primitives_object = wrenches_from_msgs(
+        &msg.primitives_object,
+        &format!("{field}.primitives_object"),
+    )?;
+    let expanded = fhrc_core::task::primitive_wrenches(&model);
+    let primitives_tool = if primitives_tool.is_empty() {
+        expanded
+    } else {
+        primitives_tool
+    };
+    let primitives_object = if primitives_object.is_empty() {
+        fhrc_core::task::wrenches_to_object_frame(&operation.pose, &primitives_tool)
+    } else {
+        primitives_object
+    };
+    Ok(CoreModelledOperation {
+        index: msg.index as usize,
+        operation,
+        model,
+        primitives_tool,
+        primitives_object,
+    })
+}
+
+fn wrenches_from_msgs(
+    msgs: &[fhrc_msgs::geometry_msgs::Wrench],
+    field: &str,
+) -> Result<Vec<nalgebra::Vector6<f64>>, ConversionError> {
+    msgs.iter()
+        .enumerate()
+        .map(|(i, w)| {
+            let wrench = super::geometry::wrench_from_msg(w);
+            match wrench.iter().find(|v| !v.is_finite()) {
+                Some(v) => Err(ConversionError::new(
+                    ConversionErrorKind::NonFinite,
+                    &format!("{field}[{i}]"),
+                    format!("{field}[{i}] has {v}, not a finite number"),
+                )),
+                None => Ok(wrench),
+            }
+        })
+        .collect()
 }
 
 /// Converts an operation model (numbers checked finite; ranges are the core's to check).

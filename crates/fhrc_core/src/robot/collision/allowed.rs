@@ -3,7 +3,7 @@
 //! ([`sample_allowed_collisions`](super::sample_allowed_collisions)) and committed as
 //! `config/robot/<robot>_allowed_collisions.yaml`; unknown keys are errors.
 
-use std::collections::HashMap;
+use std::collections::{BTreeMap, HashMap};
 
 use serde::{Deserialize, Serialize};
 
@@ -15,6 +15,11 @@ use super::error::CollisionError;
 pub enum AllowedReason {
     /// Joined by a joint (through links without collision geometry): always touching by design.
     Adjacent,
+    /// In collision in some samples, neither always nor never, and in collision in one of the
+    /// default configurations: poses the real robot takes without any self-contact, so the
+    /// contact is an over-approximation by the primitives (MoveIt's "Default", with a list of
+    /// poses instead of one).
+    Default,
     /// In collision in more than `always_fraction` of the random samples.
     Always,
     /// In collision in none of the random samples: an estimate, not a proof (a pair colliding
@@ -57,6 +62,36 @@ impl Default for SamplingSettings {
     }
 }
 
+/// A named configuration given by joint values; joints not listed are 0.
+#[derive(Debug, Clone, PartialEq, Serialize, Deserialize)]
+#[serde(deny_unknown_fields)]
+pub struct NamedConfiguration {
+    /// Its name, e.g. `neutral`.
+    pub name: String,
+    /// Joint values by joint name (rad or m).
+    #[serde(default)]
+    pub joints: BTreeMap<String, f64>,
+}
+
+impl NamedConfiguration {
+    /// The model configuration: one value per movable joint, in `joint_names` order, 0 for
+    /// joints not listed. Errors: a listed joint that is not in `joint_names`.
+    pub fn configuration<'a>(
+        &self,
+        joint_names: impl ExactSizeIterator<Item = &'a str>,
+    ) -> Result<Vec<f64>, CollisionError> {
+        let names: Vec<&str> = joint_names.collect();
+        if let Some(unknown) = self.joints.keys().find(|k| !names.contains(&k.as_str())) {
+            return Err(CollisionError::UnknownJoint {
+                field: format!("default_configurations.{}.joints", self.name),
+                joint: unknown.clone(),
+            });
+        }
+        let value = |name: &&str| self.joints.get(*name).copied().unwrap_or(0.0);
+        Ok(names.iter().map(value).collect())
+    }
+}
+
 /// Link pairs excluded from self-collision checking.
 #[derive(Debug, Clone, PartialEq, Serialize, Deserialize)]
 #[serde(deny_unknown_fields)]
@@ -65,6 +100,9 @@ pub struct AllowedCollisions {
     pub robot: String,
     /// How it was sampled.
     pub sampling: SamplingSettings,
+    /// The configurations whose contacts are `default` pairs.
+    #[serde(default)]
+    pub default_configurations: Vec<NamedConfiguration>,
     /// The disabled pairs, sorted.
     pub pairs: Vec<AllowedPair>,
 }
@@ -155,6 +193,7 @@ mod tests {
         AllowedCollisions {
             robot: "r".into(),
             sampling: SamplingSettings::default(),
+            default_configurations: vec![],
             pairs: vec![AllowedPair {
                 a: "x".into(),
                 b: "y".into(),

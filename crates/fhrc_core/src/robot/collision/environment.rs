@@ -160,11 +160,8 @@ impl EnvironmentBox {
         let mut offset = Vector3::zeros();
         offset[n] = sign * half[n];
         let axis = |i: usize| Vector3::ith_axis(i).into_inner();
-        let rotation = nalgebra::Rotation3::from_basis_unchecked(&[
-            axis(u),
-            axis(v),
-            axis(n) * sign,
-        ]);
+        let rotation =
+            nalgebra::Rotation3::from_basis_unchecked(&[axis(u), axis(v), axis(n) * sign]);
         let local = Isometry3::from_parts(
             Translation3::from(offset),
             UnitQuaternion::from_rotation_matrix(&rotation),
@@ -212,7 +209,10 @@ impl Environment {
 
     /// Every named surface placed in `base`, in file order.
     pub fn surfaces(&self) -> Result<Vec<SurfacePatch>, CollisionError> {
-        let patches = self.boxes.iter().flat_map(|b| b.surfaces.iter().map(|s| b.patch(s)));
+        let patches = self
+            .boxes
+            .iter()
+            .flat_map(|b| b.surfaces.iter().map(|s| b.patch(s)));
         patches.collect()
     }
 
@@ -269,7 +269,14 @@ boxes:
 
     #[test]
     fn every_face_frame_is_right_handed_with_outward_normal() {
-        let faces = [Face::PosX, Face::NegX, Face::PosY, Face::NegY, Face::PosZ, Face::NegZ];
+        let faces = [
+            Face::PosX,
+            Face::NegX,
+            Face::PosY,
+            Face::NegY,
+            Face::PosZ,
+            Face::NegZ,
+        ];
         let b = EnvironmentBox {
             name: "b".into(),
             pose: Placement::default(),
@@ -277,11 +284,26 @@ boxes:
             surfaces: vec![],
         };
         for face in faces {
-            let patch = b.patch(&Surface { name: "s".into(), face }).unwrap();
+            let patch = b
+                .patch(&Surface {
+                    name: "s".into(),
+                    face,
+                })
+                .unwrap();
             let normal = patch.pose.rotation * Vector3::z();
             let centre = patch.pose.translation.vector;
             assert!(normal.dot(&centre) > 0.0, "{face:?} normal points inward");
-            assert!((patch.pose.rotation.to_rotation_matrix().matrix().determinant() - 1.0).abs() < 1e-12);
+            assert!(
+                (patch
+                    .pose
+                    .rotation
+                    .to_rotation_matrix()
+                    .matrix()
+                    .determinant()
+                    - 1.0)
+                    .abs()
+                    < 1e-12
+            );
         }
     }
 

@@ -48,6 +48,14 @@ pub enum CollisionError {
         /// The unknown name.
         link: String,
     },
+    /// A joint name is not a movable joint of the robot model.
+    #[error("{field}: `{joint}` is not a movable joint of the robot model")]
+    UnknownJoint {
+        /// Path of the offending field.
+        field: String,
+        /// The unknown name.
+        joint: String,
+    },
     /// Two entries share a name that must be unique.
     #[error("{field}: the name `{name}` is used twice")]
     DuplicateName {
@@ -125,7 +133,10 @@ pub(crate) fn require_finite(field: impl Fn() -> String, value: f64) -> Result<(
 }
 
 /// Checks that `value` is finite and strictly positive (a dimension), naming `field` otherwise.
-pub(crate) fn require_positive(field: impl Fn() -> String, value: f64) -> Result<(), CollisionError> {
+pub(crate) fn require_positive(
+    field: impl Fn() -> String,
+    value: f64,
+) -> Result<(), CollisionError> {
     if value.is_finite() && value > 0.0 {
         Ok(())
     } else {

@@ -10,7 +10,7 @@
 use nalgebra::{Isometry3, Point3, Vector3};
 use parry3d_f64::bounding_volume::Aabb;
 use parry3d_f64::math::{Pose, Rotation, Vector};
-use parry3d_f64::shape::{Shape, SharedShape};
+use parry3d_f64::shape::SharedShape;
 
 use super::error::{CollisionError, require_finite, require_positive};
 use crate::task::ObjectShape;
@@ -123,29 +123,33 @@ impl Primitive {
     }
 
     fn parry_shape(&self, field: &str) -> Result<(SharedShape, Pose), CollisionError> {
-        let named = |name: &str| move || format!("{field}.{name}");
         match self {
             Self::Box { size } => {
                 for (value, name) in size.iter().zip(["size.x", "size.y", "size.z"]) {
-                    require_positive(named(name), *value)?;
+                    require_positive(named(field, name), *value)?;
                 }
                 let half = size / 2.0;
                 Ok((SharedShape::cuboid(half.x, half.y, half.z), Pose::IDENTITY))
             }
             Self::Cylinder { radius, length } => {
-                require_positive(named("radius"), *radius)?;
-                require_positive(named("length"), *length)?;
+                require_positive(named(field, "radius"), *radius)?;
+                require_positive(named(field, "length"), *length)?;
                 let turn = Rotation::from_rotation_x(std::f64::consts::FRAC_PI_2);
                 let shape = SharedShape::cylinder(length / 2.0, *radius);
                 Ok((shape, Pose::from_rotation(turn)))
             }
             Self::Sphere { radius } => {
-                require_positive(named("radius"), *radius)?;
+                require_positive(named(field, "radius"), *radius)?;
                 Ok((SharedShape::ball(*radius), Pose::IDENTITY))
             }
             Self::Convex { points } => Ok((convex_hull(field, points)?, Pose::IDENTITY)),
         }
     }
+}
+
+/// A closure naming `field.name`, formatted only when an error needs it.
+fn named<'a>(field: &'a str, name: &'a str) -> impl Fn() -> String + 'a {
+    move || format!("{field}.{name}")
 }
 
 fn convex_hull(field: &str, points: &[Point3<f64>]) -> Result<SharedShape, CollisionError> {
@@ -202,8 +206,12 @@ mod tests {
         let bad = Primitive::Box {
             size: Vector3::new(0.1, -0.2, 0.3),
         };
-        let error = bad.to_parry("boxes[0]", &Isometry3::identity()).unwrap_err();
-        assert!(matches!(error, CollisionError::BadShape { field, .. } if field == "boxes[0].size.y"));
+        let error = bad
+            .to_parry("boxes[0]", &Isometry3::identity())
+            .unwrap_err();
+        assert!(
+            matches!(error, CollisionError::BadShape { field, .. } if field == "boxes[0].size.y")
+        );
     }
 
     #[test]

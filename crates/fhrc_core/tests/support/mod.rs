@@ -1,0 +1,3 @@
+//! Shared helpers of the integration tests.
+
+pub mod stability_cases;

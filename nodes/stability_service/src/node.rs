@@ -1,0 +1,80 @@
+//! The ROS side of stability_service. Requests are answered one at a time (the concurrency limit),
+//! each on a blocking thread so the node keeps spinning while a large batch runs.
+use std::sync::Arc;
+
+use fhrc_core::robot::RobotModel;
+use fhrc_msgs::srv::{CheckStabilityRequest, CheckStabilityResponse};
+use fhrc_ros::convert::BaxterArms;
+use fhrc_ros::startup::{NodeLog, StartError, entity_error, shutdown_signal};
+use fhrc_ros::{NodeArgs, RosNode, config, names, service};
+use ros2_client::Server;
+
+use crate::check::StabilityService;
+use crate::settings::Settings;
+
+/// Runs the node until SIGINT/SIGTERM.
+pub async fn run(args: &NodeArgs) -> Result<(), StartError> {
+    let settings: Settings = config::load(
+        config::node_config_path(args.config.as_deref(), "stability_service.yaml").as_deref(),
+        &args.overrides,
+    )?;
+    settings
+        .grip_limits
+        .limits()
+        .validate()
+        .map_err(|e| entity_error("grip_limits", e))?;
+    let model = RobotModel::baxter().map_err(|e| entity_error("the robot model", e))?;
+    let arms = BaxterArms::new(&model).map_err(|e| entity_error("the arm chains", e))?;
+    let service = Arc::new(StabilityService::new(arms, settings));
+    let mut ros = RosNode::start(args, "stability_service")?;
+    let log = ros.logger();
+    let server = service::create_server::<CheckStabilityRequest, CheckStabilityResponse>(
+        &mut ros.node,
+        ros.mapping,
+        names::CHECK_STABILITY,
+    )?;
+    log.info(&format!("ready: serving {}", names::CHECK_STABILITY));
+    serve(&server, &service, &log).await;
+    log.info("shutting down");
+    drop((server, log));
+    ros.shutdown().await;
+    Ok(())
+}
+
+async fn serve(
+    server: &Server<CheckStabilityRequest, CheckStabilityResponse>,
+    service: &Arc<StabilityService>,
+    log: &NodeLog,
+) {
+    let shutdown = shutdown_signal();
+    tokio::pin!(shutdown);
+    loop {
+        tokio::select! {
+            () = &mut shutdown => return,
+            request = server.async_receive_request() => match request {
+                Ok((id, request)) => {
+                    let response = answer(service, request).await;
+                    log.info(&response.message);
+                    if let Err(e) = server.async_send_response(id, response).await {
+                        log.warn(&format!("could not answer: {e:?}"));
+                    }
+                }
+                Err(e) => log.warn(&format!("dropped a request that could not be read: {e:?}")),
+            },
+        }
+    }
+}
+
+async fn answer(
+    service: &Arc<StabilityService>,
+    request: CheckStabilityRequest,
+) -> CheckStabilityResponse {
+    let service = Arc::clone(service);
+    tokio::task::spawn_blocking(move || service.answer(&request))
+        .await
+        .unwrap_or_else(|e| CheckStabilityResponse {
+            error_code: CheckStabilityResponse::ERROR_INTERNAL,
+            message: format!("the check failed: {e}"),
+            ..Default::default()
+        })
+}
