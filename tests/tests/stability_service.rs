@@ -61,7 +61,7 @@ fn left_grasp_configuration() -> Configuration {
     let gripper = Arm::Left.chain(&model).unwrap().pose(&NEUTRAL).unwrap();
     let grasp_in_object = Isometry3::from_parts(
         Translation3::new(-0.03, 0.0, 0.0),
-        UnitQuaternion::from_basis_unchecked(&[-Vector3::y(), Vector3::z(), Vector3::x()]),
+        UnitQuaternion::from_basis_unchecked(&[Vector3::y(), Vector3::z(), Vector3::x()]),
     );
     Configuration {
         id: "left-edge".into(),

@@ -1,5 +1,6 @@
 //! `fhrc`: the command-line tool for people. `fhrc task publish`, `fhrc task list`,
 //! `fhrc task patterns`, `fhrc robot fk|ik`.
+mod check_stability;
 mod commands;
 mod robot;
 mod task_file;
@@ -26,6 +27,14 @@ enum Command {
     /// Baxter's kinematics: gripper poses for joint angles and back (no ROS graph needed).
     #[command(subcommand)]
     Robot(robot::RobotCommand),
+    /// Offline stability verdicts for the cases of a JSON file, one JSON line each (no ROS graph).
+    CheckStability {
+        /// The cases (format: README, "Checking stability offline").
+        cases: PathBuf,
+        /// The robot model (default: the built-in urdf/baxter.urdf).
+        #[arg(long)]
+        urdf: Option<PathBuf>,
+    },
 }
 
 #[derive(Debug, Subcommand)]
@@ -89,6 +98,7 @@ async fn main() -> std::process::ExitCode {
         }
         Command::Task(TaskCommand::Patterns) => commands::patterns(),
         Command::Robot(command) => robot::run(command),
+        Command::CheckStability { cases, urdf } => check_stability::run(&cases, urdf.as_deref()),
     };
     match result {
         Ok(code) => code,
