@@ -119,7 +119,7 @@ async fn serve(
             _ = ticker.tick() => {
                 robot.step(now, now - last_tick);
                 last_tick = now;
-                publish_states(robot, outputs, log, now, ticks % 10 == 0);
+                publish_states(robot, outputs, log, now, ticks.is_multiple_of(10));
                 ticks += 1;
             }
             r = inputs.joint_commands[0].async_take() => on_joint_command(robot, 0, r, now, log),
