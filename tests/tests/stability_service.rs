@@ -269,3 +269,64 @@ async fn bad_requests_get_error_codes_and_the_service_keeps_serving() {
     assert_eq!(reply.error_code, Response::ERROR_NONE, "{}", reply.message);
     service.stop().await;
 }
+
+#[tokio::test(flavor = "multi_thread", worker_threads = 2)]
+async fn batch_beyond_one_reply_goes_in_chunks_with_identical_containment_verdicts() {
+    use fhrc_core::task::TaskPattern;
+    use fhrc_ros::stability_client::{DEFAULT_MAX_ENTRIES, check_stability_batched};
+    use fhrc_system_tests::contact_sets::contact_configurations;
+    require_isolation();
+    let service = Service::start(&[]);
+    let task = TaskPattern::from_name("stool_fabrication")
+        .unwrap()
+        .generate(0)
+        .unwrap();
+    let modelled = model_task(&task, &OperationLibrary::thesis()).unwrap();
+    let batch = Request {
+        object: object_to_msg(&task.object),
+        operations: modelled
+            .operations
+            .iter()
+            .map(modelled_operation_to_msg)
+            .collect(),
+        configurations: contact_configurations(224),
+        ..Default::default()
+    };
+    let whole = service.check(batch.clone()).await;
+    assert_eq!(
+        whole.error_code,
+        Response::ERROR_TOO_LARGE,
+        "224 x 28 entries exceed one reply: {}",
+        whole.message
+    );
+    let options = CallOptions {
+        attempt_timeout: Duration::from_secs(120),
+        attempts: 1,
+        ..CallOptions::default()
+    };
+    let mut replies = Vec::new();
+    for use_containment in [false, true] {
+        let request = Request {
+            use_containment,
+            ..batch.clone()
+        };
+        let reply = check_stability_batched(
+            &service.ros.node,
+            &service.client,
+            &request,
+            DEFAULT_MAX_ENTRIES,
+            options,
+        )
+        .await
+        .unwrap();
+        assert_eq!(reply.error_code, Response::ERROR_NONE, "{}", reply.message);
+        assert_eq!(reply.stable.len(), 224 * 28);
+        replies.push(reply);
+    }
+    assert_eq!(
+        replies[0].stable, replies[1].stable,
+        "containment must not change a verdict"
+    );
+    assert!(replies[1].activated > 0 && replies[1].problems_solved < replies[0].problems_solved);
+    service.stop().await;
+}

@@ -3,6 +3,7 @@
 //! - [`startup`]: command-line arguments, one Context per node, discovery range, clean shutdown;
 //! - [`qos`]: the QoS profiles, set explicitly on both ends;
 //! - [`service`]: service servers and clients with timeouts and retries;
+//! - [`stability_client`]: `/fhrc/check_stability` for batches of any size;
 //! - [`config`]: YAML configuration with `--set key=value` overrides;
 //! - [`topics`]: typed publishers and subscriptions on absolute names;
 //! - [`names`]: the topic, service and action names of the ROS graph;
@@ -13,6 +14,7 @@ pub mod convert;
 pub mod names;
 pub mod qos;
 pub mod service;
+pub mod stability_client;
 pub mod startup;
 pub mod topics;
 

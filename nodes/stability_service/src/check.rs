@@ -72,7 +72,7 @@ impl StabilityService {
             return Err((
                 Response::ERROR_TOO_LARGE,
                 format!(
-                    "{c} configurations x {o} operations exceed the limits ({} configurations, {} operations, {} entries)",
+                    "{c} configurations x {o} operations exceed the limits ({} configurations, {} operations, {} entries): split the batch into several requests",
                     s.max_configurations, s.max_operations, s.max_entries
                 ),
             ));

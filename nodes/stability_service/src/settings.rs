@@ -10,7 +10,9 @@ pub struct Settings {
     pub max_configurations: usize,
     /// Most operations in one request.
     pub max_operations: usize,
-    /// Most configuration x operation entries in one request.
+    /// Most configuration x operation entries in one request. The default keeps the reply under
+    /// 60 KB: with ros2-client 0.12 / RustDDS 0.15 a service reply that must be fragmented (over
+    /// about 64 KB) never reaches the client, while large requests do. Split larger batches.
     pub max_entries: usize,
     /// Grip wrench limits in the gripper frame (thesis 5.3: Baxter's grippers on foam boards).
     pub grip_limits: GripLimitsSetting,
@@ -32,7 +34,7 @@ impl Default for Settings {
         Self {
             max_configurations: 20_000,
             max_operations: 2_000,
-            max_entries: 2_000_000,
+            max_entries: 4_096,
             grip_limits: GripLimitsSetting {
                 upper: std::array::from_fn(|i| thesis.upper[i]),
                 lower: std::array::from_fn(|i| thesis.lower[i]),
