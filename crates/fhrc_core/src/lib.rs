@@ -5,6 +5,7 @@
 //! [`task`] (chapter 3 and section 4.1: forceful operations, the conic model, task patterns),
 //! [`robot`] (section 3.2: the URDF robot model, kinematics, inverse kinematics, gravity, collision).
 
+pub mod experiments;
 pub mod robot;
 pub mod stability;
 pub mod task;

@@ -2,6 +2,7 @@
 //! `fhrc task patterns`, `fhrc robot fk|ik`.
 mod check_stability;
 mod commands;
+mod experiment;
 mod robot;
 mod task_file;
 
@@ -27,6 +28,9 @@ enum Command {
     /// Baxter's kinematics: gripper poses for joint angles and back (no ROS graph needed).
     #[command(subcommand)]
     Robot(robot::RobotCommand),
+    /// The thesis' experiments.
+    #[command(subcommand)]
+    Experiment(experiment::ExperimentCommand),
     /// Offline stability verdicts for the cases of a JSON file, one JSON line each (no ROS graph).
     CheckStability {
         /// The cases (format: README, "Checking stability offline").
@@ -98,6 +102,7 @@ async fn main() -> std::process::ExitCode {
         }
         Command::Task(TaskCommand::Patterns) => commands::patterns(),
         Command::Robot(command) => robot::run(command),
+        Command::Experiment(command) => experiment::run_command(command),
         Command::CheckStability { cases, urdf } => check_stability::run(&cases, urdf.as_deref()),
     };
     match result {

@@ -1,0 +1,26 @@
+//! The thesis' experiments as library code (thesis §4.4, chapter 5): what they sample, what they
+//! check and what they report, with explicit seeds and no I/O. The CLI (`fhrc experiment ...`) and
+//! the examples print the results.
+//!
+//! - [`sample_edge_grasp`], [`grasp_frame_for`]: Baxter's parallel-plate grasps on a board's edges
+//!   (§5.2.1).
+//! - [`sample_grasp_configuration`], [`gripper_state`]: grasp configurations of a board at a fixed
+//!   pose by inverse kinematics, and what the grasp check (Eq. 4.2) needs of each arm (§4.2.1).
+//! - [`CollisionFilter`]: rejects sampled configurations in collision.
+//! - [`conic_vs_ideal`]: the effect of the conic model in the stability check (§4.4.2).
+
+mod board_grasps;
+mod collision_filter;
+pub mod conic_vs_ideal;
+mod error;
+mod grasp_configurations;
+
+pub use board_grasps::{
+    BoardEdge, EdgeGrasp, EdgeGraspSettings, grasp_frame_for, sample_edge_grasp,
+};
+pub use collision_filter::CollisionFilter;
+pub use error::ExperimentError;
+pub use grasp_configurations::{
+    ArmGrasp, GraspMode, GraspSampler, GraspSamplingSettings, SampledConfiguration, gripper_state,
+    sample_grasp_configuration,
+};
