@@ -249,3 +249,14 @@ pub async fn shutdown_signal() {
         () = term => {}
     }
 }
+
+/// A node's exit code: success, or the start-up error printed as `<node>: <error>` and failure.
+pub fn exit_code(node: &str, result: Result<(), StartError>) -> std::process::ExitCode {
+    match result {
+        Ok(()) => std::process::ExitCode::SUCCESS,
+        Err(error) => {
+            eprintln!("{node}: {error}");
+            std::process::ExitCode::FAILURE
+        }
+    }
+}

@@ -20,11 +20,5 @@ struct Cli {
 #[tokio::main]
 async fn main() -> std::process::ExitCode {
     let cli = Cli::parse();
-    match node::run(&cli.node).await {
-        Ok(()) => std::process::ExitCode::SUCCESS,
-        Err(error) => {
-            eprintln!("sim_baxter: {error}");
-            std::process::ExitCode::FAILURE
-        }
-    }
+    fhrc_ros::startup::exit_code("sim_baxter", node::run(&cli.node).await)
 }

@@ -17,11 +17,5 @@ struct Cli {
 #[tokio::main]
 async fn main() -> std::process::ExitCode {
     let cli = Cli::parse();
-    match node::run(&cli.node).await {
-        Ok(()) => std::process::ExitCode::SUCCESS,
-        Err(error) => {
-            eprintln!("stability_service: {error}");
-            std::process::ExitCode::FAILURE
-        }
-    }
+    fhrc_ros::startup::exit_code("stability_service", node::run(&cli.node).await)
 }

@@ -18,11 +18,5 @@ struct Cli {
 #[tokio::main]
 async fn main() -> std::process::ExitCode {
     let cli = Cli::parse();
-    match node::run(&cli.node).await {
-        Ok(()) => std::process::ExitCode::SUCCESS,
-        Err(error) => {
-            eprintln!("task_intake: {error}");
-            std::process::ExitCode::FAILURE
-        }
-    }
+    fhrc_ros::startup::exit_code("task_intake", node::run(&cli.node).await)
 }
