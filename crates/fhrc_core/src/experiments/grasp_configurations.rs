@@ -1,46 +1,18 @@
-//! Stability inputs from robot configurations (thesis §4.2.1, §4.4.2, §5.2.1): the gripper state the
-//! grasp check (Eq. 4.2) needs from an arm's joint angles, and random unimanual or bimanual grasp
-//! configurations of a board at a fixed pose, solved by inverse kinematics.
+//! Random unimanual or bimanual grasp configurations of a board at a fixed pose, solved by inverse
+//! kinematics (thesis §4.4.2, §5.2.1), as inputs of the grasp check (Eq. 4.2,
+//! [`GripperState::from_arm`]).
 
-use nalgebra::{Isometry3, Point3, Translation3, UnitQuaternion, Vector3};
+use nalgebra::{Isometry3, Translation3, UnitQuaternion, Vector3};
 use rand::{Rng, RngExt};
 use serde::{Deserialize, Serialize};
 
 use super::board_grasps::{EdgeGrasp, EdgeGraspSettings, sample_edge_grasp};
 use super::error::{ExperimentError, require_in};
 use crate::robot::{
-    ARM_DOF, BimanualGrasp, BimanualIk, FixedChain, IkSettings, IkSolver, RobotError, RobotModel,
+    ARM_DOF, BimanualGrasp, BimanualIk, IkSettings, IkSolver, RobotError, RobotModel,
 };
 use crate::stability::{GraspConfiguration, GripperState, Side};
 use crate::task::patterns::Board;
-
-/// What the grasp check needs of one arm at joint angles `q` (thesis Eq. 4.1-4.2, ARCHITECTURE §4):
-/// the gripper pose in `base`, the geometric Jacobian at the gripper origin in `base` (linear rows
-/// first), the URDF effort limits and the gravity torques `g(q)`.
-///
-/// `chain` must be the `base` -> `<side>_gripper` chain of the arm on `side` (e.g.
-/// [`Arm::chain`](crate::robot::Arm::chain)); the tip is not checked against `side`.
-///
-/// Errors: [`RobotError::NonFinite`] or [`RobotError::OutOfLimit`] naming the joint.
-///
-/// # Complexity
-/// O(7), no allocation.
-pub fn gripper_state(
-    chain: &FixedChain<ARM_DOF>,
-    side: Side,
-    q: &[f64; ARM_DOF],
-) -> Result<GripperState, RobotError> {
-    chain.chain().check_limits(q)?;
-    let (pose, jacobian) = chain.jacobian(q, &Point3::origin())?;
-    let gravity = chain.gravity_torques(q)?;
-    Ok(GripperState {
-        side,
-        pose,
-        jacobian,
-        effort_limit: chain.limits().map(|l| l.effort),
-        gravity_torque: std::array::from_fn(|i| gravity[i]),
-    })
-}
 
 /// Which grippers hold the board in a sampled configuration.
 ///
@@ -294,7 +266,7 @@ fn assemble(
 ) -> Result<SampledConfiguration, ExperimentError> {
     let grippers = arms
         .iter()
-        .map(|(side, _, q)| gripper_state(sampler.solver(*side).chain(), *side, q))
+        .map(|(side, _, q)| GripperState::from_arm(sampler.solver(*side).chain(), *side, q))
         .collect::<Result<Vec<_>, _>>()?;
     Ok(SampledConfiguration {
         configuration: GraspConfiguration {
@@ -319,7 +291,7 @@ mod tests {
     use rand_chacha::ChaCha8Rng;
 
     use super::*;
-    use crate::robot::Arm;
+    use crate::robot::{Arm, FixedChain};
 
     const Q: [f64; ARM_DOF] = [0.3, -0.4, 0.2, 1.1, -0.3, 0.8, 0.5];
 
@@ -361,7 +333,7 @@ mod tests {
     #[test]
     fn gripper_state_jacobian_matches_finite_differences_of_the_pose() {
         let chain = Arm::Left.chain(&RobotModel::baxter().unwrap()).unwrap();
-        let state = gripper_state(&chain, Side::Left, &Q).unwrap();
+        let state = GripperState::from_arm(&chain, Side::Left, &Q).unwrap();
         let error = (state.jacobian - finite_difference_jacobian(&chain))
             .abs()
             .max();
@@ -372,7 +344,7 @@ mod tests {
     #[test]
     fn gripper_state_carries_urdf_efforts_and_gravity_torques() {
         let chain = Arm::Right.chain(&RobotModel::baxter().unwrap()).unwrap();
-        let state = gripper_state(&chain, Side::Right, &Q).unwrap();
+        let state = GripperState::from_arm(&chain, Side::Right, &Q).unwrap();
         let gravity = chain.gravity_torques(&Q).unwrap();
         assert_eq!(state.effort_limit, chain.limits().map(|l| l.effort));
         assert!(state.effort_limit.iter().all(|e| *e > 0.0));
@@ -385,7 +357,7 @@ mod tests {
         let chain = Arm::Left.chain(&RobotModel::baxter().unwrap()).unwrap();
         let mut q = Q;
         q[3] = 10.0;
-        let error = gripper_state(&chain, Side::Left, &q).unwrap_err();
+        let error = GripperState::from_arm(&chain, Side::Left, &q).unwrap_err();
         assert!(matches!(error, RobotError::OutOfLimit { .. }));
     }
 

@@ -4,7 +4,7 @@
 //!
 //! - [`sample_edge_grasp`], [`grasp_frame_for`]: Baxter's parallel-plate grasps on a board's edges
 //!   (§5.2.1).
-//! - [`sample_grasp_configuration`], [`gripper_state`]: grasp configurations of a board at a fixed
+//! - [`sample_grasp_configuration`]: grasp configurations of a board at a fixed
 //!   pose by inverse kinematics, and what the grasp check (Eq. 4.2) needs of each arm (§4.2.1).
 //! - [`CollisionFilter`]: rejects sampled configurations in collision.
 //! - [`conic_vs_ideal`]: the effect of the conic model in the stability check (§4.4.2).
@@ -21,6 +21,6 @@ pub use board_grasps::{
 pub use collision_filter::CollisionFilter;
 pub use error::ExperimentError;
 pub use grasp_configurations::{
-    ArmGrasp, GraspMode, GraspSampler, GraspSamplingSettings, SampledConfiguration, gripper_state,
+    ArmGrasp, GraspMode, GraspSampler, GraspSamplingSettings, SampledConfiguration,
     sample_grasp_configuration,
 };

@@ -24,6 +24,7 @@ mod containment;
 mod error;
 mod external_wrench;
 mod find_stable;
+mod from_arm;
 mod grasp_lp;
 mod minimax_lp;
 mod options;

@@ -54,16 +54,7 @@ impl BaxterArms {
         side: Side,
         q: &[f64; ARM_DOF],
     ) -> Result<GripperState, RobotError> {
-        let chain = self.chain(side);
-        let (pose, jacobian) = chain.jacobian(q, &Point3::origin())?;
-        let gravity = chain.gravity_torques(q)?;
-        Ok(GripperState {
-            side,
-            pose,
-            jacobian,
-            effort_limit: chain.limits().map(|l| l.effort),
-            gravity_torque: std::array::from_fn(|i| gravity[i]),
-        })
+        GripperState::from_arm(self.chain(side), side, q)
     }
 
     /// The joint names of arm `side`, root first.
