@@ -16,12 +16,3 @@ pub const PLAN: &str = "/fhrc/plan";
 pub const PLAN_PROGRESS: &str = "/fhrc/plan_progress";
 /// OperatorCommand topic.
 pub const OPERATOR: &str = "/fhrc/operator";
-
-/// Splits an absolute ROS name into (namespace, base name): `/fhrc/task` -> (`/fhrc`, `task`).
-pub fn split(name: &str) -> (&str, &str) {
-    match name.rsplit_once('/') {
-        Some(("", base)) => ("/", base),
-        Some((namespace, base)) => (namespace, base),
-        None => ("/", name),
-    }
-}

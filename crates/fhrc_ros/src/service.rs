@@ -1,4 +1,4 @@
-//! Service servers and clients. A client waits for the service to match, allows a short grace
+//! Creating service servers and clients, and calling a service. A client waits for the service to match, allows a short grace
 //! period (the first request after a match can be lost against some peers, see the ros2-client
 //! notes), and retries a call that got no reply within its timeout.
 use std::time::Duration;
@@ -7,7 +7,7 @@ use fhrc_msgs::RosInterface;
 use ros2_client::{Client, Message, Node, Server, ServiceMapping};
 
 use crate::qos;
-use crate::startup::{NodeLog, StartError, entity_error, ros_name};
+use crate::startup::{StartError, entity_error, ros_name};
 
 /// Creates the server of service `name` (an absolute name such as `/fhrc/get_task`).
 pub fn create_server<Req, Resp>(
@@ -49,27 +49,6 @@ where
         qos::service(),
     )
     .map_err(|e| entity_error(&format!("the client {name}"), e))
-}
-
-/// Answers every request with `handler` until the future is dropped. A request that cannot be
-/// decoded is logged and dropped; the server keeps serving.
-pub async fn serve<Req, Resp, F>(server: &Server<Req, Resp>, log: &NodeLog, mut handler: F)
-where
-    Req: Message + 'static,
-    Resp: Message + 'static,
-    F: FnMut(Req) -> Resp,
-{
-    loop {
-        match server.async_receive_request().await {
-            Ok((request_id, request)) => {
-                let response = handler(request);
-                if let Err(e) = server.async_send_response(request_id, response).await {
-                    log.warn(&format!("could not send a response: {e:?}"));
-                }
-            }
-            Err(e) => log.warn(&format!("dropped a request that could not be read: {e:?}")),
-        }
-    }
 }
 
 /// Timeouts of a service call.

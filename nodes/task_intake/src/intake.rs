@@ -77,8 +77,8 @@ impl TaskIntake {
         let modelled = modelled_task_to_msg(&modelled, header);
         self.store.insert(modelled.clone()).map_err(|e| {
             ConversionError::new(
-                ConversionErrorKind::BadId,
-                "id",
+                ConversionErrorKind::Internal,
+                "",
                 format!("could not persist the task: {e}"),
             )
         })?;

@@ -40,6 +40,8 @@ pub enum ConversionErrorKind {
     UnknownName,
     /// A list of the wrong length.
     WrongSize,
+    /// Not the input's fault: the node could not do its part (e.g. persist a task).
+    Internal,
     /// An error found by the core's validation.
     Task(TaskErrorKind),
 }
@@ -80,7 +82,7 @@ impl ConversionError {
                 TaskStatus::ERROR_BAD_MODEL
             }
             K::BadId => TaskStatus::ERROR_BAD_ID,
-            K::UnknownName | K::WrongSize => TaskStatus::ERROR_INTERNAL,
+            K::UnknownName | K::WrongSize | K::Internal => TaskStatus::ERROR_INTERNAL,
             K::Task(TaskErrorKind::NoOperations) => TaskStatus::ERROR_NO_OPERATIONS,
             K::Task(TaskErrorKind::TooManyOperations) => TaskStatus::ERROR_TOO_MANY_OPERATIONS,
             K::Task(TaskErrorKind::OffSurface) => TaskStatus::ERROR_OFF_SURFACE,
