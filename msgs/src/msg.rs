@@ -189,6 +189,7 @@ ros_interface! {
     pub struct Transition("fhrc_msgs", "msg", "Transition") {
         pub from_step: u32,
         pub to_step: u32,
+        pub from_start: bool,
         pub gripper_moves: u32,
         pub contact_changes: u32,
         pub trajectory: JointTrajectory,

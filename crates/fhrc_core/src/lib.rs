@@ -6,6 +6,7 @@
 //! [`robot`] (section 3.2: the URDF robot model, kinematics, inverse kinematics, gravity, collision).
 
 pub mod experiments;
+pub mod graph;
 pub mod robot;
 pub mod stability;
 pub mod task;

@@ -5,6 +5,8 @@
 //! so a typo in a key is an error that names it.
 use std::path::{Path, PathBuf};
 
+use fhrc_core::robot::collision::{AllowedCollisions, Environment};
+use fhrc_core::task::OperationLibrary;
 use serde::de::DeserializeOwned;
 use serde_norway::Value;
 
@@ -108,6 +110,64 @@ pub fn node_config_path(explicit: Option<&Path>, file_name: &str) -> Option<Path
     explicit
         .map(Path::to_path_buf)
         .or_else(|| Some(config_dir().join(file_name)).filter(|p| p.is_file()))
+}
+
+/// The text of `path`, or [`ConfigError::Read`] naming it.
+pub fn read_text(path: &Path) -> Result<String, ConfigError> {
+    std::fs::read_to_string(path).map_err(|e| ConfigError::Read {
+        path: path.to_path_buf(),
+        reason: e.to_string(),
+    })
+}
+
+/// The operation library: `file` when not empty, else `config/operations.yaml` when it exists,
+/// else the thesis' built-in models.
+pub fn operation_library(file: &Path) -> Result<OperationLibrary, ConfigError> {
+    let path = if file.as_os_str().is_empty() {
+        Some(config_dir().join("operations.yaml")).filter(|p| p.is_file())
+    } else {
+        Some(file.to_path_buf())
+    };
+    let Some(path) = path else {
+        return Ok(OperationLibrary::thesis());
+    };
+    OperationLibrary::from_yaml_str(&read_text(&path)?).map_err(|e| ConfigError::Invalid {
+        source_name: path.display().to_string(),
+        reason: e.to_string(),
+    })
+}
+
+/// The environment `name` from `config/environments/<name>.yaml` (names: letters, digits, `_`,
+/// `-`); [`ConfigError::Read`] when there is no such file.
+pub fn environment(name: &str) -> Result<Environment, ConfigError> {
+    let valid = !name.is_empty()
+        && name
+            .chars()
+            .all(|c| c.is_ascii_alphanumeric() || c == '_' || c == '-');
+    let path = config_dir()
+        .join("environments")
+        .join(format!("{name}.yaml"));
+    if !valid {
+        return Err(ConfigError::Invalid {
+            source_name: "environment".into(),
+            reason: format!("{name:?} is not an environment name (letters, digits, _ and -)"),
+        });
+    }
+    Environment::from_yaml_str(&read_text(&path)?).map_err(|e| ConfigError::Invalid {
+        source_name: path.display().to_string(),
+        reason: e.to_string(),
+    })
+}
+
+/// Baxter's allowed self-collision pairs, `config/robot/baxter_allowed_collisions.yaml`.
+pub fn allowed_collisions() -> Result<AllowedCollisions, ConfigError> {
+    let path = config_dir()
+        .join("robot")
+        .join("baxter_allowed_collisions.yaml");
+    AllowedCollisions::from_yaml_str(&read_text(&path)?).map_err(|e| ConfigError::Invalid {
+        source_name: path.display().to_string(),
+        reason: e.to_string(),
+    })
 }
 
 #[cfg(test)]

@@ -12,6 +12,12 @@ pub const GET_TASK: &str = "/fhrc/get_task";
 pub const CHECK_STABILITY: &str = "/fhrc/check_stability";
 /// PlanTask service.
 pub const PLAN: &str = "/fhrc/plan";
+/// PlanRegrasp service.
+pub const PLAN_REGRASP: &str = "/fhrc/plan_regrasp";
+/// OptimiseComfort service.
+pub const OPTIMISE_COMFORT: &str = "/fhrc/optimise_comfort";
+/// RViz markers (visualization_msgs/MarkerArray).
+pub const MARKERS: &str = "/fhrc/markers";
 /// PlanProgress topic.
 pub const PLAN_PROGRESS: &str = "/fhrc/plan_progress";
 /// OperatorCommand topic.

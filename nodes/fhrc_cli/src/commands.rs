@@ -24,7 +24,7 @@ pub struct TaskSource {
     pub seed: u64,
 }
 
-fn load_task(source: &TaskSource) -> Result<ForcefulTask, String> {
+pub fn load_task(source: &TaskSource) -> Result<ForcefulTask, String> {
     match (&source.file, &source.pattern) {
         (Some(file), _) => task_file::read(file),
         (None, Some(name)) => {

@@ -1,8 +1,9 @@
 //! `fhrc`: the command-line tool for people. `fhrc task publish`, `fhrc task list`,
-//! `fhrc task patterns`, `fhrc robot fk|ik`.
+//! `fhrc task patterns`, `fhrc plan`, `fhrc robot fk|ik`, `fhrc experiment ...`.
 mod check_stability;
 mod commands;
 mod experiment;
+mod plan;
 mod robot;
 mod task_file;
 
@@ -28,6 +29,8 @@ enum Command {
     /// Baxter's kinematics: gripper poses for joint angles and back (no ROS graph needed).
     #[command(subcommand)]
     Robot(robot::RobotCommand),
+    /// Plan a task with /fhrc/plan and print the plan (operation_graph_planner must run).
+    Plan(plan::PlanArgs),
     /// The thesis' experiments.
     #[command(subcommand)]
     Experiment(experiment::ExperimentCommand),
@@ -102,6 +105,7 @@ async fn main() -> std::process::ExitCode {
         }
         Command::Task(TaskCommand::Patterns) => commands::patterns(),
         Command::Robot(command) => robot::run(command),
+        Command::Plan(args) => plan::run(&cli.node, &args).await,
         Command::Experiment(command) => experiment::run_command(command),
         Command::CheckStability { cases, urdf } => check_stability::run(&cases, urdf.as_deref()),
     };

@@ -53,18 +53,8 @@ fn build_intake(settings: &Settings, log: &NodeLog) -> Result<TaskIntake, StartE
 }
 
 fn load_library(settings: &Settings) -> Result<OperationLibrary, StartError> {
-    let path = if settings.operations_file.as_os_str().is_empty() {
-        Some(config::config_dir().join("operations.yaml")).filter(|p| p.is_file())
-    } else {
-        Some(settings.operations_file.clone())
-    };
-    let Some(path) = path else {
-        return Ok(OperationLibrary::thesis());
-    };
-    let text = std::fs::read_to_string(&path)
-        .map_err(|e| entity_error(&format!("reading {}", path.display()), e))?;
-    OperationLibrary::from_yaml_str(&text)
-        .map_err(|e| entity_error(&format!("the library {}", path.display()), e))
+    config::operation_library(&settings.operations_file)
+        .map_err(|e| entity_error("the operation library", e))
 }
 
 fn create_endpoints(

@@ -116,7 +116,7 @@ fn grasp_input(
     })
 }
 
-fn arm_angles(
+pub(crate) fn arm_angles(
     msg: &Configuration,
     field: &str,
     arms: &BaxterArms,
@@ -216,7 +216,10 @@ fn press_contact(gripper_in_object: &Isometry3<f64>, friction: f64) -> ContactPo
     }
 }
 
-fn region_from_msg(msg: &ContactRegionMsg, field: &str) -> Result<ContactRegion, ConversionError> {
+pub(crate) fn region_from_msg(
+    msg: &ContactRegionMsg,
+    field: &str,
+) -> Result<ContactRegion, ConversionError> {
     let normal = Vector3::new(
         finite(msg.normal.x, &format!("{field}.normal.x"))?,
         finite(msg.normal.y, &format!("{field}.normal.y"))?,

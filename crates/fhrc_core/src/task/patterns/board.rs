@@ -77,6 +77,26 @@ impl Default for RoundBoard {
 }
 
 impl Board {
+    /// The board of a box object (its size, mass and friction), checked; a
+    /// [`TaskError`] for a shape that is not a box or a bad size.
+    pub fn from_object(object: &ObjectDescription) -> Result<Self, TaskError> {
+        let ObjectShape::Box { size } = object.shape else {
+            return Err(TaskError::BadObject {
+                field: "object.shape".into(),
+                reason: "a board must be a box (SHAPE_BOX)".into(),
+            });
+        };
+        let board = Board {
+            length: size.x,
+            width: size.y,
+            thickness: size.z,
+            mass: object.mass,
+            friction: object.friction,
+        };
+        board.check()?;
+        Ok(board)
+    }
+
     /// The board as a task object (centre of mass at the geometric centre).
     pub fn object(&self) -> ObjectDescription {
         ObjectDescription {

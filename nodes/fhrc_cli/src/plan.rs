@@ -1,0 +1,331 @@
+//! `fhrc plan`: call `/fhrc/plan` on a published task or an inline one, print the plan, and
+//! optionally draw it (SVG, like thesis figures 5.7 and 5.9).
+use std::path::PathBuf;
+use std::process::ExitCode;
+use std::time::Duration;
+
+use clap::{Args, ValueEnum};
+use fhrc_core::graph::picture::PictureStyle;
+use fhrc_core::graph::{SequenceStep, StableSequence, plan_picture};
+use fhrc_core::robot::RobotModel;
+use fhrc_core::task::{ModelledOperation, ObjectDescription, OperationLibrary, model_task};
+use fhrc_msgs::msg::ManipulationPlan;
+use fhrc_msgs::srv::{
+    GetTaskRequest, GetTaskResponse, PlanTaskRequest as Request, PlanTaskResponse as Response,
+};
+use fhrc_ros::convert::{
+    BaxterArms, candidate_from_msg, modelled_operation_from_msg, object_from_msg, task_from_msg,
+    task_to_msg,
+};
+use fhrc_ros::service::{CallOptions, call, create_client};
+use fhrc_ros::{NodeArgs, RosNode, config, names};
+
+use crate::commands::TaskSource;
+
+/// Which planner `fhrc plan` asks for.
+#[derive(Debug, Clone, Copy, ValueEnum)]
+pub enum PlannerArg {
+    /// Dijkstra on the operation graph: fewest regrasps / configuration changes.
+    MinChanges,
+    /// Operations revealed one by one.
+    Greedy,
+    /// Random sampling (thesis table 5.1's baseline).
+    Random,
+    /// The first stable candidate per operation (table 6.1's baseline).
+    FirstStable,
+}
+
+/// Which candidates `fhrc plan` asks for.
+#[derive(Debug, Clone, Copy, ValueEnum)]
+pub enum ContactsArg {
+    /// Grasps only, the board held in the air (chapter 5).
+    Grasps,
+    /// Environment and robot contacts (chapter 6).
+    Environment,
+}
+
+/// Options of `fhrc plan`.
+#[derive(Debug, Args)]
+pub struct PlanArgs {
+    /// A task file (YAML) to plan inline; or use --id or --pattern.
+    #[arg(conflicts_with_all = ["id", "pattern"])]
+    pub file: Option<PathBuf>,
+    /// Plan the accepted task with this id (published on /fhrc/task).
+    #[arg(long)]
+    pub id: Option<String>,
+    /// Generate the inline task from a pattern (see `fhrc task patterns`).
+    #[arg(long)]
+    pub pattern: Option<String>,
+    /// A pattern parameter, e.g. `--param radius=0.12` (repeatable).
+    #[arg(long = "param", value_name = "KEY=VALUE")]
+    pub params: Vec<String>,
+    /// Seed of random patterns.
+    #[arg(long, default_value_t = 0)]
+    pub pattern_seed: u64,
+    /// The planner.
+    #[arg(long, value_enum, default_value = "min-changes")]
+    pub planner: PlannerArg,
+    /// The candidate configurations.
+    #[arg(long, value_enum, default_value = "grasps")]
+    pub contacts: ContactsArg,
+    /// The environment (config/environments/<name>.yaml); default: none for grasps, flat_table
+    /// for environment contacts.
+    #[arg(long)]
+    pub environment: Option<String>,
+    /// Candidate configurations (0: the planner's default).
+    #[arg(long, default_value_t = 0)]
+    pub samples: u32,
+    /// Seed of the planner's random choices.
+    #[arg(long, default_value_t = 0)]
+    pub seed: u64,
+    /// Write a picture of the plan here (SVG).
+    #[arg(long)]
+    pub svg: Option<PathBuf>,
+    /// Print the reply as JSON instead of a table.
+    #[arg(long)]
+    pub json: bool,
+    /// Seconds to wait for the plan.
+    #[arg(long, default_value_t = 120.0)]
+    pub timeout: f64,
+}
+
+/// The task the picture needs: its object and modelled operations.
+struct TaskView {
+    object: ObjectDescription,
+    operations: Vec<ModelledOperation>,
+}
+
+/// `fhrc plan`: exit 0 with a plan, 1 with an error reply, 2 when the planner did not answer.
+pub async fn run(args: &NodeArgs, plan: &PlanArgs) -> Result<ExitCode, String> {
+    let mut request = request_options(plan);
+    let inline = match &plan.id {
+        Some(id) => {
+            request.task_id = id.clone();
+            None
+        }
+        None => Some(inline_task(plan)?),
+    };
+    if let Some((msg, _)) = &inline {
+        request.use_inline_task = true;
+        request.task_id = msg.id.clone();
+        request.task = msg.clone();
+    }
+    let mut ros = RosNode::start(args, &format!("fhrc_cli_{}", std::process::id()))
+        .map_err(|e| e.to_string())?;
+    let client = create_client::<Request, Response>(&mut ros.node, ros.mapping, names::PLAN)
+        .map_err(|e| e.to_string())?;
+    let options = CallOptions {
+        discovery_timeout: Duration::from_secs(15),
+        attempt_timeout: Duration::from_secs_f64(plan.timeout.max(1.0)),
+        attempts: 1,
+        ..CallOptions::default()
+    };
+    let get_task = create_client::<GetTaskRequest, GetTaskResponse>(
+        &mut ros.node,
+        ros.mapping,
+        names::GET_TASK,
+    )
+    .map_err(|e| e.to_string())?;
+    let reply = call(&ros.node, &client, request, options).await;
+    let view = match (&inline, reply.as_ref().ok(), plan.svg.is_some()) {
+        (Some((_, view)), _, _) => Some(Ok(view.clone_view())),
+        (None, Some(r), true) if r.error_code == Response::ERROR_NONE => {
+            let id = plan.id.as_deref().unwrap_or_default();
+            Some(published_task(&ros.node, &get_task, id).await)
+        }
+        _ => None,
+    };
+    drop((client, get_task));
+    ros.shutdown().await;
+    let reply =
+        reply.map_err(|e| format!("{}: {e}: is operation_graph_planner running?", names::PLAN))?;
+    report(&reply, plan, view.transpose()?)
+}
+
+impl TaskView {
+    fn clone_view(&self) -> TaskView {
+        TaskView {
+            object: self.object.clone(),
+            operations: self.operations.clone(),
+        }
+    }
+}
+
+fn request_options(plan: &PlanArgs) -> Request {
+    Request {
+        planner: match plan.planner {
+            PlannerArg::MinChanges => Request::PLANNER_MIN_CHANGES,
+            PlannerArg::Greedy => Request::PLANNER_GREEDY,
+            PlannerArg::Random => Request::PLANNER_RANDOM,
+            PlannerArg::FirstStable => Request::PLANNER_FIRST_STABLE,
+        },
+        contact_mode: match plan.contacts {
+            ContactsArg::Grasps => Request::CONTACTS_GRASPS,
+            ContactsArg::Environment => Request::CONTACTS_ENVIRONMENT,
+        },
+        environment: plan.environment.clone().unwrap_or_default(),
+        sample_count: plan.samples,
+        seed: plan.seed,
+        timeout: plan.timeout,
+        ..Default::default()
+    }
+}
+
+fn inline_task(plan: &PlanArgs) -> Result<(fhrc_msgs::msg::ForcefulTask, TaskView), String> {
+    let source = TaskSource {
+        file: plan.file.clone(),
+        pattern: plan.pattern.clone(),
+        params: plan.params.clone(),
+        seed: plan.pattern_seed,
+    };
+    let msg = crate::commands::load_task(&source)?;
+    let task =
+        task_from_msg(&msg, &fhrc_core::task::TaskLimits::default()).map_err(|e| e.to_string())?;
+    let library = config::operation_library(std::path::Path::new(""))
+        .unwrap_or_else(|_| OperationLibrary::thesis());
+    let modelled = model_task(&task, &library).map_err(|e| e.to_string())?;
+    let view = TaskView {
+        object: task.object.clone(),
+        operations: modelled.operations,
+    };
+    Ok((task_to_msg(&task, Default::default()), view))
+}
+
+async fn published_task(
+    node: &ros2_client::Node,
+    client: &ros2_client::Client<GetTaskRequest, GetTaskResponse>,
+    id: &str,
+) -> Result<TaskView, String> {
+    let reply = call(
+        node,
+        client,
+        GetTaskRequest {
+            task_id: id.to_owned(),
+        },
+        CallOptions::default(),
+    )
+    .await
+    .map_err(|e| format!("{}: {e}", names::GET_TASK))?;
+    if !reply.found {
+        return Err(reply.message);
+    }
+    let object = object_from_msg(&reply.task.object).map_err(|e| e.to_string())?;
+    let operations = reply
+        .task
+        .operations
+        .iter()
+        .enumerate()
+        .map(|(i, op)| modelled_operation_from_msg(op, &format!("operations[{i}]")))
+        .collect::<Result<Vec<_>, _>>()
+        .map_err(|e| e.to_string())?;
+    Ok(TaskView { object, operations })
+}
+
+fn report(reply: &Response, plan: &PlanArgs, view: Option<TaskView>) -> Result<ExitCode, String> {
+    if plan.json {
+        println!(
+            "{}",
+            serde_json::to_string_pretty(reply).map_err(|e| e.to_string())?
+        );
+    } else {
+        print_plan(reply);
+    }
+    if reply.error_code != Response::ERROR_NONE {
+        return Ok(ExitCode::from(1));
+    }
+    if let (Some(path), Some(view)) = (&plan.svg, view) {
+        let svg = draw(&reply.plan, &view)?;
+        std::fs::write(path, svg).map_err(|e| format!("writing {}: {e}", path.display()))?;
+        if !plan.json {
+            println!("picture: {}", path.display());
+        }
+    }
+    Ok(ExitCode::SUCCESS)
+}
+
+fn print_plan(reply: &Response) {
+    if reply.error_code != Response::ERROR_NONE {
+        println!(
+            "no plan (error_code {}): {}",
+            reply.error_code, reply.message
+        );
+        return;
+    }
+    let plan = &reply.plan;
+    println!("task {}: {}", plan.task_id, reply.message);
+    for (k, step) in plan.steps.iter().enumerate() {
+        let configuration = &plan.configurations[step.configuration_index as usize];
+        println!(
+            "  q{} [{}] operations {:?}",
+            k + 1,
+            configuration.id,
+            step.operation_indices
+        );
+        println!("      {}", step.instruction);
+    }
+    for t in &plan.transitions {
+        let from = if t.from_start {
+            "start".to_owned()
+        } else {
+            format!("q{}", t.from_step + 1)
+        };
+        println!(
+            "  {from} -> q{}: {} gripper moves, {} contact changes",
+            t.to_step + 1,
+            t.gripper_moves,
+            t.contact_changes
+        );
+    }
+    let layers: Vec<String> = plan
+        .layer_names
+        .iter()
+        .zip(&plan.layer_times)
+        .map(|(n, t)| format!("{n} {t:.3} s"))
+        .collect();
+    println!(
+        "  regrasps {}, configuration changes {}; {}",
+        plan.regrasp_count,
+        plan.configuration_changes,
+        layers.join(", ")
+    );
+}
+
+/// The plan's picture: its configurations as candidates, its steps as a sequence.
+fn draw(plan: &ManipulationPlan, view: &TaskView) -> Result<String, String> {
+    let model = RobotModel::baxter().map_err(|e| e.to_string())?;
+    let arms = BaxterArms::new(&model).map_err(|e| e.to_string())?;
+    let candidates = plan
+        .configurations
+        .iter()
+        .enumerate()
+        .map(|(i, c)| candidate_from_msg(c, &format!("plan.configurations[{i}]"), &arms))
+        .collect::<Result<Vec<_>, _>>()
+        .map_err(|e| e.to_string())?;
+    let steps = plan
+        .steps
+        .iter()
+        .map(|s| {
+            let first = s.operation_indices.first().copied().unwrap_or(0) as usize;
+            SequenceStep {
+                candidate: s.configuration_index as usize,
+                operations: first..first + s.operation_indices.len(),
+            }
+        })
+        .collect();
+    let sequence = StableSequence {
+        steps,
+        regrasps: plan.regrasp_count,
+        configuration_changes: plan.configuration_changes,
+    };
+    let title = format!("{}: {} operations", plan.task_id, view.operations.len());
+    let picture = plan_picture(
+        &title,
+        &view.object,
+        &view.operations,
+        &candidates,
+        &sequence,
+    );
+    picture
+        .to_svg(&PictureStyle::default())
+        .map_err(|e| e.to_string())
+}

@@ -1,0 +1,427 @@
+//! The ROS side of operation_graph_planner: the task cache from `/fhrc/tasks`, `/fhrc/plan`
+//! requests answered one at a time, progress on `/fhrc/plan_progress`, markers on `/fhrc/markers`,
+//! and the services it calls (`/fhrc/check_stability`, `/fhrc/plan_regrasp`,
+//! `/fhrc/optimise_comfort`).
+use std::collections::HashMap;
+use std::sync::Arc;
+use std::time::{Duration, Instant};
+
+use fhrc_core::graph::{Candidate, ContactKeys, StableTable};
+use fhrc_core::robot::RobotModel;
+use fhrc_core::robot::collision::Environment;
+use fhrc_msgs::msg::{ModelledTask, PlanProgress};
+use fhrc_msgs::srv::{
+    CheckStabilityRequest, CheckStabilityResponse, GetTaskRequest, GetTaskResponse,
+    OptimiseComfortRequest, OptimiseComfortResponse, PlanRegraspRequest, PlanRegraspResponse,
+    PlanTaskRequest as Request, PlanTaskResponse as Response,
+};
+use fhrc_msgs::visualization_msgs::MarkerArray;
+use fhrc_ros::service::{CallError, CallOptions, call};
+use fhrc_ros::stability_client::{DEFAULT_MAX_ENTRIES, check_stability_batched};
+use fhrc_ros::startup::{NodeLog, StartError, entity_error, shutdown_signal};
+use fhrc_ros::topics::{advertise, subscribe_with};
+use fhrc_ros::{NodeArgs, RosNode, config, names, qos, service};
+use ros2_client::{Client, Node, Publisher, Server, Subscription};
+
+use crate::plan_msg::{PlanParts, PlannedTransition, plan_markers, plan_to_msg};
+use crate::planning::{Failure, PlanInput, Planning};
+use crate::settings::Settings;
+
+struct Endpoints {
+    tasks: Subscription<ModelledTask>,
+    plan: Server<Request, Response>,
+    progress: Publisher<PlanProgress>,
+    markers: Publisher<MarkerArray>,
+    stability: Client<CheckStabilityRequest, CheckStabilityResponse>,
+    get_task: Client<GetTaskRequest, GetTaskResponse>,
+    regrasp: Client<PlanRegraspRequest, PlanRegraspResponse>,
+    comfort: Client<OptimiseComfortRequest, OptimiseComfortResponse>,
+}
+
+/// Runs the node until SIGINT/SIGTERM.
+pub async fn run(args: &NodeArgs) -> Result<(), StartError> {
+    let settings: Settings = config::load(
+        config::node_config_path(args.config.as_deref(), "operation_graph_planner.yaml").as_deref(),
+        &args.overrides,
+    )?;
+    settings
+        .grasp_candidates
+        .sampling
+        .validate()
+        .map_err(|e| entity_error("grasp_candidates", e))?;
+    settings
+        .contact_candidates
+        .validate()
+        .map_err(|e| entity_error("contact_candidates", e))?;
+    let model = RobotModel::baxter().map_err(|e| entity_error("the robot model", e))?;
+    let allowed =
+        config::allowed_collisions().map_err(|e| entity_error("the allowed collisions", e))?;
+    let library = config::operation_library(&settings.operations_file)
+        .map_err(|e| entity_error("the operation library", e))?;
+    let planning = Arc::new(
+        Planning::new(settings, model, allowed, library)
+            .map_err(|e| entity_error("the arm chains", e))?,
+    );
+    let mut ros = RosNode::start(args, "operation_graph_planner")?;
+    let log = ros.logger();
+    let endpoints = create_endpoints(&mut ros.node, ros.mapping)?;
+    log.info(&format!("ready: serving {}", names::PLAN));
+    serve(&ros.node, &endpoints, &planning, &log).await;
+    log.info("shutting down");
+    drop((endpoints, log));
+    ros.shutdown().await;
+    Ok(())
+}
+
+fn create_endpoints(
+    node: &mut Node,
+    mapping: ros2_client::ServiceMapping,
+) -> Result<Endpoints, StartError> {
+    Ok(Endpoints {
+        tasks: subscribe_with(node, names::TASKS, qos::latched())?,
+        plan: service::create_server(node, mapping, names::PLAN)?,
+        progress: advertise(node, names::PLAN_PROGRESS)?,
+        markers: advertise(node, names::MARKERS)?,
+        stability: service::create_client(node, mapping, names::CHECK_STABILITY)?,
+        get_task: service::create_client(node, mapping, names::GET_TASK)?,
+        regrasp: service::create_client(node, mapping, names::PLAN_REGRASP)?,
+        comfort: service::create_client(node, mapping, names::OPTIMISE_COMFORT)?,
+    })
+}
+
+async fn serve(node: &Node, endpoints: &Endpoints, planning: &Arc<Planning>, log: &NodeLog) {
+    let mut tasks: HashMap<String, ModelledTask> = HashMap::new();
+    let shutdown = shutdown_signal();
+    tokio::pin!(shutdown);
+    loop {
+        tokio::select! {
+            () = &mut shutdown => return,
+            received = endpoints.tasks.async_take() => match received {
+                Ok((task, _)) => drop(tasks.insert(task.id.clone(), task)),
+                Err(e) => log.warn(&format!("dropped a task message that could not be read: {e:?}")),
+            },
+            request = endpoints.plan.async_receive_request() => match request {
+                Ok((id, request)) => {
+                    let started = Instant::now();
+                    let response = PlanRun::new(node, endpoints, planning, log).answer(&request, &mut tasks).await;
+                    log.info(&format!("plan {:?}: {} ({:.2} s)", request.task_id, response.message, started.elapsed().as_secs_f64()));
+                    if let Err(e) = endpoints.plan.async_send_response(id, response).await {
+                        log.warn(&format!("could not answer a plan request: {e:?}"));
+                    }
+                }
+                Err(e) => log.warn(&format!("dropped a plan request that could not be read: {e:?}")),
+            },
+        }
+    }
+}
+
+/// One request being answered.
+struct PlanRun<'a> {
+    node: &'a Node,
+    endpoints: &'a Endpoints,
+    planning: &'a Arc<Planning>,
+    log: &'a NodeLog,
+    task_id: String,
+    layers: Vec<(String, f64)>,
+    clock: Instant,
+}
+
+impl<'a> PlanRun<'a> {
+    fn new(
+        node: &'a Node,
+        endpoints: &'a Endpoints,
+        planning: &'a Arc<Planning>,
+        log: &'a NodeLog,
+    ) -> Self {
+        Self {
+            node,
+            endpoints,
+            planning,
+            log,
+            task_id: String::new(),
+            layers: Vec::new(),
+            clock: Instant::now(),
+        }
+    }
+
+    async fn answer(
+        mut self,
+        request: &Request,
+        tasks: &mut HashMap<String, ModelledTask>,
+    ) -> Response {
+        let timeout = if request.timeout > 0.0 && request.timeout.is_finite() {
+            request.timeout
+        } else {
+            self.planning.settings.timeout
+        };
+        let planned = tokio::time::timeout(
+            Duration::from_secs_f64(timeout.min(1e6)),
+            self.plan(request, tasks),
+        )
+        .await;
+        match planned {
+            Ok(Ok(response)) => response,
+            Ok(Err((error_code, message))) => Response {
+                error_code,
+                message,
+                ..Default::default()
+            },
+            Err(_) => Response {
+                error_code: Response::ERROR_TIMEOUT,
+                message: format!("planning took longer than {timeout} s"),
+                ..Default::default()
+            },
+        }
+    }
+
+    async fn plan(
+        &mut self,
+        request: &Request,
+        tasks: &mut HashMap<String, ModelledTask>,
+    ) -> Result<Response, Failure> {
+        self.task_id = request.task_id.clone();
+        if !request.use_inline_task
+            && !tasks.contains_key(&request.task_id)
+            && let Some(task) = self.fetch_task(&request.task_id).await
+        {
+            tasks.insert(task.id.clone(), task);
+        }
+        let input = self.planning.input(request, tasks.get(&request.task_id))?;
+        self.task_id = input.task_id.clone();
+        self.require_services(request).await?;
+        let environment = self.environment(&input)?;
+        self.progress(
+            "candidates",
+            0.05,
+            &format!("sampling {} candidate configurations", input.samples),
+        );
+        let candidates = self
+            .blocking(&input, move |p, i| p.candidates(i, &environment))
+            .await?;
+        self.layer("candidates");
+        self.progress(
+            "stability",
+            0.3,
+            &format!(
+                "checking {} candidates x {} operations",
+                candidates.len(),
+                input.operations.len()
+            ),
+        );
+        let table = self.stability(&input, &candidates).await?;
+        self.layer("stability");
+        let mut all = candidates;
+        let start = input.start.clone().map(|s| {
+            all.push(s);
+            all.len() - 1
+        });
+        let keys = ContactKeys::new(&all, None);
+        self.progress("operation_graph", 0.7, "searching the operation graph");
+        let planned = self.planning.sequence(&input, &table, &keys, |_, _| {
+            Ok(Some(PlannedTransition::default()))
+        })?;
+        self.layer("operation_graph");
+        let notes = notes(&planned);
+        let sequence = planned.sequence;
+        let (from_start, transitions) =
+            planned.transitions.unwrap_or((start.is_some(), Vec::new()));
+        let size = object_size(&input);
+        let _ =
+            self.endpoints
+                .markers
+                .publish(plan_markers(&sequence, &all, &input.operations, size));
+        let parts = PlanParts {
+            task_id: &input.task_id,
+            candidates: &all,
+            keys: &keys,
+            start,
+            operations: &input.operations,
+            transitions,
+            from_start,
+            layers: std::mem::take(&mut self.layers),
+        };
+        let plan = plan_to_msg(&sequence, parts, self.planning.arms());
+        self.progress("done", 1.0, "planned");
+        let message = format!(
+            "{} configurations, {} regrasps, {} configuration changes for {} operations{}",
+            sequence.steps.len(),
+            sequence.regrasps,
+            sequence.configuration_changes,
+            input.operations.len(),
+            notes
+        );
+        Ok(Response {
+            error_code: Response::ERROR_NONE,
+            message,
+            plan,
+        })
+    }
+
+    async fn fetch_task(&self, id: &str) -> Option<ModelledTask> {
+        let options = CallOptions {
+            discovery_timeout: Duration::from_secs(2),
+            attempts: 1,
+            ..CallOptions::default()
+        };
+        let reply = call(
+            self.node,
+            &self.endpoints.get_task,
+            GetTaskRequest {
+                task_id: id.to_owned(),
+            },
+            options,
+        )
+        .await
+        .ok()?;
+        reply.found.then_some(reply.task)
+    }
+
+    /// A clear error when motions or comfort are asked for and their service is not running.
+    async fn require_services(&self, request: &Request) -> Result<(), Failure> {
+        let wait =
+            Duration::from_secs_f64(self.planning.settings.discovery_timeout.clamp(0.0, 60.0));
+        if request.plan_motions
+            && tokio::time::timeout(wait, self.endpoints.regrasp.wait_for_service(self.node))
+                .await
+                .is_err()
+        {
+            return Err((
+                Response::ERROR_SERVICE_UNAVAILABLE,
+                format!(
+                    "plan_motions needs {} (the regrasp_planner node), which is not running",
+                    names::PLAN_REGRASP
+                ),
+            ));
+        }
+        if request.optimise_comfort
+            && tokio::time::timeout(wait, self.endpoints.comfort.wait_for_service(self.node))
+                .await
+                .is_err()
+        {
+            return Err((
+                Response::ERROR_SERVICE_UNAVAILABLE,
+                format!(
+                    "optimise_comfort needs {} (the comfort_optimiser node), which is not running",
+                    names::OPTIMISE_COMFORT
+                ),
+            ));
+        }
+        if request.plan_motions || request.optimise_comfort {
+            return Err((Response::ERROR_SERVICE_UNAVAILABLE, "motion planning and comfort optimisation through the plan service are not implemented yet".into()));
+        }
+        Ok(())
+    }
+
+    fn environment(&self, input: &PlanInput) -> Result<Environment, Failure> {
+        match &input.environment {
+            None => Ok(fhrc_core::experiments::CollisionFilter::empty_environment()),
+            Some(name) => config::environment(name).map_err(|e| {
+                (
+                    Response::ERROR_BAD_REQUEST,
+                    format!("environment {name:?}: {e}"),
+                )
+            }),
+        }
+    }
+
+    async fn stability(
+        &self,
+        input: &PlanInput,
+        candidates: &[Candidate],
+    ) -> Result<StableTable, Failure> {
+        let request = self.planning.stability_request(input, candidates);
+        let options = CallOptions {
+            discovery_timeout: Duration::from_secs_f64(
+                self.planning.settings.discovery_timeout.clamp(0.0, 60.0),
+            ),
+            attempt_timeout: Duration::from_secs(600),
+            attempts: 1,
+            ..CallOptions::default()
+        };
+        let reply = check_stability_batched(
+            self.node,
+            &self.endpoints.stability,
+            &request,
+            DEFAULT_MAX_ENTRIES,
+            options,
+        )
+        .await
+        .map_err(|e| unavailable(names::CHECK_STABILITY, &e))?;
+        if reply.error_code != CheckStabilityResponse::ERROR_NONE {
+            return Err((
+                Response::ERROR_INTERNAL,
+                format!("{}: {}", names::CHECK_STABILITY, reply.message),
+            ));
+        }
+        StableTable::new(candidates.len(), input.operations.len(), reply.stable).map_err(|e| {
+            (
+                Response::ERROR_INTERNAL,
+                format!("{}: {e}", names::CHECK_STABILITY),
+            )
+        })
+    }
+
+    async fn blocking<T: Send + 'static>(
+        &self,
+        input: &PlanInput,
+        work: impl FnOnce(&Planning, &PlanInput) -> Result<T, Failure> + Send + 'static,
+    ) -> Result<T, Failure> {
+        let (planning, input) = (Arc::clone(self.planning), input.clone());
+        tokio::task::spawn_blocking(move || work(&planning, &input))
+            .await
+            .unwrap_or_else(|e| Err((Response::ERROR_INTERNAL, format!("planning failed: {e}"))))
+    }
+
+    fn layer(&mut self, name: &str) {
+        self.layers
+            .push((name.to_owned(), self.clock.elapsed().as_secs_f64()));
+        self.clock = Instant::now();
+    }
+
+    fn progress(&self, layer: &str, fraction: f32, message: &str) {
+        let progress = PlanProgress {
+            task_id: self.task_id.clone(),
+            layer: layer.into(),
+            fraction,
+            message: message.into(),
+            ..Default::default()
+        };
+        if let Err(e) = self.endpoints.progress.publish(progress) {
+            self.log.warn(&format!("could not publish progress: {e:?}"));
+        }
+    }
+}
+
+fn notes<T>(planned: &crate::planning::Planned<T>) -> String {
+    let mut notes = String::new();
+    if planned.removed_links > 0 {
+        notes += &format!(
+            "; {} links removed after failed transitions",
+            planned.removed_links
+        );
+    }
+    if planned.samples_per_operation > 0.0 {
+        notes += &format!(
+            "; {:.1} random samples per sampled operation",
+            planned.samples_per_operation
+        );
+    }
+    notes
+}
+
+fn unavailable(service: &str, error: &CallError) -> Failure {
+    (
+        Response::ERROR_SERVICE_UNAVAILABLE,
+        format!("{service} (stability_service) did not answer: {error}"),
+    )
+}
+
+fn object_size(input: &PlanInput) -> [f64; 3] {
+    match &input.object.shape {
+        fhrc_core::task::ObjectShape::Box { size } => [size.x, size.y, size.z],
+        fhrc_core::task::ObjectShape::Cylinder { radius, height } => {
+            [2.0 * radius, 2.0 * radius, *height]
+        }
+        _ => [0.1, 0.1, 0.1],
+    }
+}

@@ -1,0 +1,256 @@
+//! The reply's ManipulationPlan and the RViz markers of a plan.
+use fhrc_core::graph::{Candidate, ContactKeys, LinkWeight, StableSequence};
+use fhrc_core::stability::Side;
+use fhrc_core::task::ModelledOperation;
+use fhrc_msgs::builtin_interfaces::Duration;
+use fhrc_msgs::geometry_msgs::{Point, Vector3};
+use fhrc_msgs::msg::{GripperEvent, ManipulationPlan, PlanStep, Transition};
+use fhrc_msgs::std_msgs::{ColorRGBA, Header};
+use fhrc_msgs::visualization_msgs::{Marker, MarkerArray};
+use fhrc_ros::convert::{BaxterArms, candidate_to_msg, point_to_msg, pose_to_msg};
+use nalgebra::{Point3, Vector3 as V3};
+
+/// A planned transition: its gripper events and trajectory (empty when motions are not planned).
+#[derive(Debug, Clone, Default)]
+pub struct PlannedTransition {
+    /// The trajectory for both arms.
+    pub trajectory: fhrc_msgs::trajectory_msgs::JointTrajectory,
+    /// Gripper open and close events along it.
+    pub gripper_events: Vec<GripperEvent>,
+}
+
+/// What goes into the plan message besides the sequence.
+pub struct PlanParts<'a> {
+    /// The task's id.
+    pub task_id: &'a str,
+    /// Candidates (and the start, last, when given).
+    pub candidates: &'a [Candidate],
+    /// Their keys.
+    pub keys: &'a ContactKeys,
+    /// The start configuration's index in `candidates`, when given.
+    pub start: Option<usize>,
+    /// The operations, for the instructions.
+    pub operations: &'a [ModelledOperation],
+    /// Transitions in execution order (from the start first when `from_start`).
+    pub transitions: Vec<PlannedTransition>,
+    /// Whether the first transition leaves the start configuration.
+    pub from_start: bool,
+    /// Planning layers and their times, s.
+    pub layers: Vec<(String, f64)>,
+}
+
+/// The ManipulationPlan of `sequence`: the configurations of its steps in order, the steps with
+/// their operations and instructions, a transition between every two steps (gripper moves and
+/// contact changes, and the planned motion when there is one), the counts and the layer times.
+pub fn plan_to_msg(
+    sequence: &StableSequence,
+    parts: PlanParts<'_>,
+    arms: &BaxterArms,
+) -> ManipulationPlan {
+    let steps = &sequence.steps;
+    let mut plan = ManipulationPlan {
+        header: Header::default(),
+        task_id: parts.task_id.to_owned(),
+        configurations: steps
+            .iter()
+            .map(|s| candidate_to_msg(&parts.candidates[s.candidate], arms))
+            .collect(),
+        regrasp_count: sequence.regrasps,
+        configuration_changes: sequence.configuration_changes,
+        layer_names: parts.layers.iter().map(|(n, _)| n.clone()).collect(),
+        layer_times: parts.layers.iter().map(|(_, t)| *t).collect(),
+        ..Default::default()
+    };
+    for (k, step) in steps.iter().enumerate() {
+        plan.steps.push(PlanStep {
+            configuration_index: k as u32,
+            operation_indices: step.operations.clone().map(|o| o as u32).collect(),
+            instruction: instruction(
+                parts.operations,
+                step.operations.clone(),
+                k + 1 == steps.len(),
+            ),
+        });
+    }
+    let mut planned = parts.transitions.into_iter();
+    let mut pairs: Vec<(Option<usize>, usize, usize, usize)> = Vec::new();
+    if let (Some(start), true) = (parts.start, parts.from_start) {
+        pairs.push((None, 0, start, steps[0].candidate));
+    }
+    for k in 1..steps.len() {
+        pairs.push((Some(k - 1), k, steps[k - 1].candidate, steps[k].candidate));
+    }
+    for (from_step, to_step, a, b) in pairs {
+        let motion = planned.next().unwrap_or_default();
+        let gripper_events = if motion.gripper_events.is_empty() {
+            gripper_events(&parts.candidates[a], &parts.candidates[b])
+        } else {
+            motion.gripper_events
+        };
+        plan.transitions.push(Transition {
+            from_step: from_step.map_or(to_step as u32, |s| s as u32),
+            to_step: to_step as u32,
+            from_start: from_step.is_none(),
+            gripper_moves: parts.keys.changes(LinkWeight::GripperMoves, a, b),
+            contact_changes: parts.keys.changes(LinkWeight::ContactChanges, a, b),
+            trajectory: motion.trajectory,
+            gripper_events,
+        });
+    }
+    plan
+}
+
+/// What the person is told at a step, e.g. "Apply cut_1 .. cut_8 (8 operations), then press
+/// Regrasp."
+fn instruction(
+    operations: &[ModelledOperation],
+    range: std::ops::Range<usize>,
+    last: bool,
+) -> String {
+    let names: Vec<&str> = range
+        .clone()
+        .filter_map(|o| operations.get(o))
+        .map(|o| o.operation.name.as_str())
+        .collect();
+    let what = match names.as_slice() {
+        [] => "nothing".to_owned(),
+        [one] => (*one).to_owned(),
+        [first, .., last_name] => format!("{first} .. {last_name} ({} operations)", names.len()),
+    };
+    let then = if last {
+        "then press Next: the task is done"
+    } else {
+        "then press Regrasp"
+    };
+    format!("Apply {what}, {then}.")
+}
+
+/// Open each gripper that leaves or changes its contact, close each that makes a new one (times
+/// at 0 s and 1 s: the regrasp planner replaces them with the planned times).
+fn gripper_events(a: &Candidate, b: &Candidate) -> Vec<GripperEvent> {
+    let mut events = Vec::new();
+    for (side, code) in [
+        (Side::Left, GripperEvent::SIDE_LEFT),
+        (Side::Right, GripperEvent::SIDE_RIGHT),
+    ] {
+        let (before, after) = (a.arm(side).contact, b.arm(side).contact);
+        if before.same_as(&after) {
+            continue;
+        }
+        if before.touches() {
+            events.push(GripperEvent {
+                side: code,
+                action: GripperEvent::ACTION_OPEN,
+                time_from_start: Duration::default(),
+                position: 100.0,
+            });
+        }
+        if after.touches() {
+            events.push(GripperEvent {
+                side: code,
+                action: GripperEvent::ACTION_CLOSE,
+                time_from_start: Duration { sec: 1, nanosec: 0 },
+                position: 0.0,
+            });
+        }
+    }
+    events
+}
+
+const PALETTE: [(f32, f32, f32); 8] = [
+    (0.90, 0.10, 0.10),
+    (0.10, 0.45, 0.85),
+    (0.15, 0.65, 0.20),
+    (0.95, 0.55, 0.05),
+    (0.55, 0.20, 0.70),
+    (0.05, 0.65, 0.65),
+    (0.80, 0.20, 0.55),
+    (0.45, 0.45, 0.10),
+];
+
+fn colour(k: usize, alpha: f32) -> ColorRGBA {
+    let (r, g, b) = PALETTE[k % PALETTE.len()];
+    ColorRGBA { r, g, b, a: alpha }
+}
+
+fn vector(x: f64, y: f64, z: f64) -> Vector3 {
+    Vector3 { x, y, z }
+}
+
+/// RViz markers of a plan in `base`: the object at each step's pose (translucent, in the step's
+/// colour), each operation as an arrow along its tool axis in the colour of the step that covers it,
+/// and each gripper contact as a small cube.
+pub fn plan_markers(
+    sequence: &StableSequence,
+    candidates: &[Candidate],
+    operations: &[ModelledOperation],
+    size: [f64; 3],
+) -> MarkerArray {
+    let header = |frame: &str| Header {
+        frame_id: frame.to_owned(),
+        ..Header::default()
+    };
+    let mut markers = vec![Marker {
+        header: header("base"),
+        ns: "fhrc_plan".into(),
+        action: Marker::DELETEALL,
+        ..Default::default()
+    }];
+    let mut id = 0;
+    let mut next_id = || {
+        id += 1;
+        id
+    };
+    for (k, step) in sequence.steps.iter().enumerate() {
+        let candidate = &candidates[step.candidate];
+        let pose = candidate.object_pose;
+        markers.push(Marker {
+            header: header("base"),
+            ns: "fhrc_plan/object".into(),
+            id: next_id(),
+            r#type: Marker::CUBE,
+            pose: pose_to_msg(&pose),
+            scale: vector(size[0], size[1], size[2]),
+            color: colour(k, 0.35),
+            ..Default::default()
+        });
+        for o in step.operations.clone() {
+            let tool = pose * operations[o].operation.pose;
+            let tip = tool.translation.vector;
+            let tail = tip - tool.rotation * V3::z() * 0.08;
+            markers.push(Marker {
+                header: header("base"),
+                ns: "fhrc_plan/operations".into(),
+                id: next_id(),
+                r#type: Marker::ARROW,
+                points: vec![
+                    point_to_msg(&Point3::from(tail)),
+                    point_to_msg(&Point3::from(tip)),
+                ],
+                scale: vector(0.008, 0.016, 0.02),
+                color: colour(k, 1.0),
+                ..Default::default()
+            });
+        }
+        for (_, arm) in candidate.touching_arms() {
+            let contact = match arm.contact {
+                fhrc_core::graph::ArmContact::Grasp(p) | fhrc_core::graph::ArmContact::Press(p) => {
+                    p
+                }
+                fhrc_core::graph::ArmContact::Free => continue,
+            };
+            markers.push(Marker {
+                header: header("base"),
+                ns: "fhrc_plan/grippers".into(),
+                id: next_id(),
+                r#type: Marker::CUBE,
+                pose: pose_to_msg(&(pose * contact)),
+                scale: vector(0.03, 0.06, 0.03),
+                color: colour(k, 0.9),
+                ..Default::default()
+            });
+        }
+    }
+    let _ = Point::default();
+    MarkerArray { markers }
+}

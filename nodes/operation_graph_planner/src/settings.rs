@@ -1,0 +1,50 @@
+//! The node's settings (`config/operation_graph_planner.yaml`).
+use std::path::PathBuf;
+
+use fhrc_core::graph::GraspCandidateSettings;
+use fhrc_core::graph::contact_candidates::ContactCandidateSettings;
+use fhrc_core::task::TaskLimits;
+use serde::Deserialize;
+
+/// Settings of operation_graph_planner.
+#[derive(Debug, Clone, Deserialize)]
+#[serde(deny_unknown_fields, default)]
+pub struct Settings {
+    /// Bounds on inline tasks (as task_intake's).
+    pub limits: TaskLimits,
+    /// The operation library for inline tasks; empty: `config/operations.yaml`, else the thesis'.
+    pub operations_file: PathBuf,
+    /// Chapter-5 grasp candidates (the board's task pose, grasp mode, IK, default count).
+    pub grasp_candidates: GraspCandidateSettings,
+    /// Chapter-6 contact candidates (placements, presses, grasps, default count).
+    pub contact_candidates: ContactCandidateSettings,
+    /// The environment of chapter-6 requests that name none (a file in config/environments).
+    pub default_environment: String,
+    /// Most candidates one request may ask for.
+    pub max_samples: usize,
+    /// Random planner: most draws per operation.
+    pub random_max_samples: usize,
+    /// Algorithms 1 and 2: most graph searches (each after removing a failing transition).
+    pub max_searches: usize,
+    /// Default time limit of a request, s.
+    pub timeout: f64,
+    /// How long to wait for a service the planner calls to appear, s.
+    pub discovery_timeout: f64,
+}
+
+impl Default for Settings {
+    fn default() -> Self {
+        Self {
+            limits: TaskLimits::default(),
+            operations_file: PathBuf::new(),
+            grasp_candidates: GraspCandidateSettings::default(),
+            contact_candidates: ContactCandidateSettings::default(),
+            default_environment: "flat_table".into(),
+            max_samples: 5000,
+            random_max_samples: 10_000,
+            max_searches: 50,
+            timeout: 120.0,
+            discovery_timeout: 5.0,
+        }
+    }
+}

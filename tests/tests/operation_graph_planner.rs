@@ -1,0 +1,329 @@
+//! System tests of operation_graph_planner: a task published on `/fhrc/task`, then `/fhrc/plan`
+//! called from another process, with the plan re-checked here by the core library.
+use std::time::Duration;
+
+use fhrc_core::graph::ArmChains;
+use fhrc_core::robot::RobotModel;
+use fhrc_core::stability::{CheckOptions, GripLimits, check_contacts, check_grasp};
+use fhrc_core::task::{
+    ModelledOperation, ObjectDescription, OperationLibrary, TaskPattern, model_task,
+};
+use fhrc_msgs::msg::ManipulationPlan;
+use fhrc_msgs::srv::{PlanTaskRequest as Request, PlanTaskResponse as Response};
+use fhrc_ros::convert::{BaxterArms, candidate_from_msg, task_to_msg};
+use fhrc_ros::service::{CallOptions, call, create_client};
+use fhrc_ros::{RosNode, names};
+use fhrc_system_tests::ros::{TaskClient, node_args};
+use fhrc_system_tests::{NodeProcess, fresh_domain, require_isolation};
+use ros2_client::Client;
+
+struct Suite {
+    nodes: Vec<NodeProcess>,
+    domain: u16,
+}
+
+impl Suite {
+    fn start() -> Self {
+        require_isolation();
+        let domain = fresh_domain();
+        let state = tempfile::tempdir().unwrap();
+        let state_dir = state.keep();
+        let env = [("FHRC_STATE_DIR", state_dir.to_str().unwrap())];
+        let nodes: Vec<NodeProcess> = [
+            "task_intake",
+            "stability_service",
+            "operation_graph_planner",
+        ]
+        .iter()
+        .map(|n| NodeProcess::spawn(n, &[], domain, &env))
+        .collect();
+        nodes.iter().for_each(NodeProcess::wait_ready);
+        Self { nodes, domain }
+    }
+
+    fn output(&self) -> String {
+        self.nodes
+            .iter()
+            .map(NodeProcess::output_text)
+            .collect::<Vec<_>>()
+            .join("\n")
+    }
+
+    fn stop(self) {
+        for node in self.nodes {
+            assert!(
+                node.stop(Duration::from_secs(10)).success(),
+                "a node did not stop cleanly"
+            );
+        }
+    }
+}
+
+fn task(pattern: &str, seed: u64, id: &str) -> fhrc_core::task::ForcefulTask {
+    let mut task = TaskPattern::from_name(pattern)
+        .unwrap()
+        .generate(seed)
+        .unwrap();
+    task.id = id.to_owned();
+    task
+}
+
+async fn plan(ros: &RosNode, client: &Client<Request, Response>, request: Request) -> Response {
+    let options = CallOptions {
+        discovery_timeout: Duration::from_secs(15),
+        attempt_timeout: Duration::from_secs(120),
+        attempts: 1,
+        ..CallOptions::default()
+    };
+    call(&ros.node, client, request, options)
+        .await
+        .expect("no reply from /fhrc/plan")
+}
+
+/// Every operation covered once, in order, by consecutive steps.
+fn assert_covers_in_order(plan: &ManipulationPlan, operations: usize) {
+    let covered: Vec<u32> = plan
+        .steps
+        .iter()
+        .flat_map(|s| s.operation_indices.clone())
+        .collect();
+    assert_eq!(covered, (0..operations as u32).collect::<Vec<_>>());
+    assert_eq!(plan.configurations.len(), plan.steps.len());
+    assert_eq!(plan.transitions.len(), plan.steps.len() - 1);
+}
+
+/// Each configuration re-checked by the core library against the operations it covers.
+fn assert_stable(
+    plan: &ManipulationPlan,
+    object: &ObjectDescription,
+    operations: &[ModelledOperation],
+) {
+    let model = RobotModel::baxter().unwrap();
+    let (arms, chains) = (
+        BaxterArms::new(&model).unwrap(),
+        ArmChains::new(&model).unwrap(),
+    );
+    let (limits, options) = (GripLimits::thesis(), CheckOptions::default());
+    for step in &plan.steps {
+        let msg = &plan.configurations[step.configuration_index as usize];
+        let candidate = candidate_from_msg(msg, "configuration", &arms).unwrap();
+        for &o in &step.operation_indices {
+            let operation = &operations[o as usize];
+            let verdict = if candidate.is_grasp_only() {
+                let config = chains.grasp_configuration(&candidate).unwrap();
+                check_grasp(&config, object, operation, &limits, &options)
+            } else {
+                let config = candidate.contact_configuration(object.friction);
+                check_contacts(&config, object, operation, &limits, &options)
+            };
+            assert!(
+                verdict.unwrap().is_stable(),
+                "{} is not stable against operation {o}",
+                msg.id
+            );
+        }
+    }
+}
+
+/// The regrasp count is the sum of the transitions' gripper moves (the path weight).
+fn assert_counts(plan: &ManipulationPlan) {
+    let moves: u32 = plan.transitions.iter().map(|t| t.gripper_moves).sum();
+    let changes: u32 = plan.transitions.iter().map(|t| t.contact_changes).sum();
+    assert_eq!(plan.regrasp_count, moves);
+    assert_eq!(plan.configuration_changes, changes);
+    assert!(
+        plan.transitions
+            .iter()
+            .all(|t| t.gripper_moves > 0 || t.contact_changes > 0 || !t.from_start)
+    );
+}
+
+#[tokio::test(flavor = "multi_thread")]
+async fn a_published_task_gets_a_stable_min_regrasp_plan_no_worse_than_the_baselines() {
+    let suite = Suite::start();
+    let core_task = task("random_puncturing", 4, "punctures");
+    let client = TaskClient::connect(suite.domain).await;
+    let status = client
+        .submit(task_to_msg(&core_task, Default::default()))
+        .await;
+    assert_eq!(status.error_code, 0, "{}", status.message);
+    client.close().await;
+    let modelled = model_task(&core_task, &OperationLibrary::thesis()).unwrap();
+    let mut ros = RosNode::start(&node_args(suite.domain), "plan_test").unwrap();
+    let planner =
+        create_client::<Request, Response>(&mut ros.node, ros.mapping, names::PLAN).unwrap();
+    let mut regrasps = Vec::new();
+    for kind in [
+        Request::PLANNER_MIN_CHANGES,
+        Request::PLANNER_GREEDY,
+        Request::PLANNER_RANDOM,
+    ] {
+        let request = Request {
+            task_id: "punctures".into(),
+            planner: kind,
+            sample_count: 200,
+            seed: 5,
+            ..Default::default()
+        };
+        let reply = plan(&ros, &planner, request).await;
+        assert_eq!(
+            reply.error_code,
+            Response::ERROR_NONE,
+            "{}\n{}",
+            reply.message,
+            suite.output()
+        );
+        assert_covers_in_order(&reply.plan, modelled.operations.len());
+        assert_stable(&reply.plan, &core_task.object, &modelled.operations);
+        assert_counts(&reply.plan);
+        assert_eq!(reply.plan.task_id, "punctures");
+        regrasps.push(reply.plan.regrasp_count);
+    }
+    assert!(
+        regrasps[0] <= regrasps[1] && regrasps[0] <= regrasps[2],
+        "min-regrasp {regrasps:?}"
+    );
+    drop(planner);
+    ros.shutdown().await;
+    suite.stop();
+}
+
+#[tokio::test(flavor = "multi_thread")]
+async fn an_inline_circular_cut_is_planned_with_environment_contacts() {
+    let suite = Suite::start();
+    let core_task = task("circular_cut", 0, "inline-cut");
+    let modelled = model_task(&core_task, &OperationLibrary::thesis()).unwrap();
+    let mut ros = RosNode::start(&node_args(suite.domain), "plan_test").unwrap();
+    let planner =
+        create_client::<Request, Response>(&mut ros.node, ros.mapping, names::PLAN).unwrap();
+    let request = Request {
+        use_inline_task: true,
+        task: task_to_msg(&core_task, Default::default()),
+        contact_mode: Request::CONTACTS_ENVIRONMENT,
+        environment: "flat_table".into(),
+        sample_count: 144,
+        seed: 2,
+        ..Default::default()
+    };
+    let reply = plan(&ros, &planner, request).await;
+    assert_eq!(
+        reply.error_code,
+        Response::ERROR_NONE,
+        "{}\n{}",
+        reply.message,
+        suite.output()
+    );
+    assert_covers_in_order(&reply.plan, modelled.operations.len());
+    assert_stable(&reply.plan, &core_task.object, &modelled.operations);
+    assert_counts(&reply.plan);
+    assert!(
+        reply
+            .plan
+            .configurations
+            .iter()
+            .all(|c| !c.environment_contacts.is_empty())
+    );
+    drop(planner);
+    ros.shutdown().await;
+    suite.stop();
+}
+
+#[tokio::test(flavor = "multi_thread")]
+async fn bad_plan_requests_get_clear_errors_and_the_planner_keeps_serving() {
+    let suite = Suite::start();
+    let mut ros = RosNode::start(&node_args(suite.domain), "plan_test").unwrap();
+    let planner =
+        create_client::<Request, Response>(&mut ros.node, ros.mapping, names::PLAN).unwrap();
+    let inline = |task: fhrc_core::task::ForcefulTask| Request {
+        use_inline_task: true,
+        task: task_to_msg(&task, Default::default()),
+        sample_count: 50,
+        ..Default::default()
+    };
+    let mut nan = task("random_puncturing", 0, "nan");
+    nan.operations[2].pose.translation.vector.x = f64::NAN;
+    let cases = [
+        (
+            Request {
+                task_id: "no-such-task".into(),
+                ..Default::default()
+            },
+            Response::ERROR_UNKNOWN_TASK,
+            "no-such-task",
+        ),
+        (
+            Request {
+                planner: 9,
+                ..inline(task("random_puncturing", 0, "p"))
+            },
+            Response::ERROR_BAD_REQUEST,
+            "planner 9",
+        ),
+        (
+            Request {
+                contact_mode: 7,
+                ..inline(task("random_puncturing", 0, "p"))
+            },
+            Response::ERROR_BAD_REQUEST,
+            "contact_mode 7",
+        ),
+        (
+            Request {
+                sample_count: 1_000_000,
+                ..inline(task("random_puncturing", 0, "p"))
+            },
+            Response::ERROR_BAD_REQUEST,
+            "max_samples",
+        ),
+        (
+            Request {
+                environment: "no_such_room".into(),
+                ..inline(task("random_puncturing", 0, "p"))
+            },
+            Response::ERROR_BAD_REQUEST,
+            "no_such_room",
+        ),
+        (inline(nan), Response::ERROR_BAD_REQUEST, "operations[2]"),
+        (
+            Request {
+                plan_motions: true,
+                ..inline(task("random_puncturing", 0, "p"))
+            },
+            Response::ERROR_SERVICE_UNAVAILABLE,
+            "plan_regrasp",
+        ),
+        (
+            Request {
+                sample_count: 3,
+                ..inline(task("circular_cut", 0, "cut"))
+            },
+            Response::ERROR_NO_STABLE_CONFIGURATION,
+            "operation",
+        ),
+    ];
+    for (request, code, needle) in cases {
+        let reply = plan(&ros, &planner, request).await;
+        assert_eq!(reply.error_code, code, "{}", reply.message);
+        assert!(
+            reply.message.contains(needle),
+            "{:?} lacks {needle:?}",
+            reply.message
+        );
+    }
+    let request = Request {
+        sample_count: 100,
+        seed: 1,
+        ..inline(task("random_puncturing", 1, "fine"))
+    };
+    let reply = plan(&ros, &planner, request).await;
+    assert_eq!(
+        reply.error_code,
+        Response::ERROR_NONE,
+        "{}\n{}",
+        reply.message,
+        suite.output()
+    );
+    drop(planner);
+    ros.shutdown().await;
+    suite.stop();
+}
