@@ -68,16 +68,36 @@ fn task(pattern: &str, seed: u64, id: &str) -> fhrc_core::task::ForcefulTask {
     task
 }
 
-async fn plan(ros: &RosNode, client: &Client<Request, Response>, request: Request) -> Response {
-    let options = CallOptions {
-        discovery_timeout: Duration::from_secs(15),
-        attempt_timeout: Duration::from_secs(120),
-        attempts: 1,
-        ..CallOptions::default()
-    };
-    call(&ros.node, client, request, options)
-        .await
-        .expect("no reply from /fhrc/plan")
+/// A `/fhrc/plan` client in this test process.
+struct Planner {
+    ros: RosNode,
+    client: Client<Request, Response>,
+}
+
+impl Planner {
+    fn connect(domain: u16) -> Self {
+        let mut ros = RosNode::start(&node_args(domain), "plan_test").unwrap();
+        let client =
+            create_client::<Request, Response>(&mut ros.node, ros.mapping, names::PLAN).unwrap();
+        Self { ros, client }
+    }
+
+    async fn plan(&self, request: Request) -> Response {
+        let options = CallOptions {
+            discovery_timeout: Duration::from_secs(15),
+            attempt_timeout: Duration::from_secs(120),
+            attempts: 1,
+            ..CallOptions::default()
+        };
+        call(&self.ros.node, &self.client, request, options)
+            .await
+            .expect("no reply from /fhrc/plan")
+    }
+
+    async fn close(self) {
+        drop(self.client);
+        self.ros.shutdown().await;
+    }
 }
 
 /// Every operation covered once, in order, by consecutive steps.
@@ -149,9 +169,7 @@ async fn a_published_task_gets_a_stable_min_regrasp_plan_no_worse_than_the_basel
     assert_eq!(status.error_code, 0, "{}", status.message);
     client.close().await;
     let modelled = model_task(&core_task, &OperationLibrary::thesis()).unwrap();
-    let mut ros = RosNode::start(&node_args(suite.domain), "plan_test").unwrap();
-    let planner =
-        create_client::<Request, Response>(&mut ros.node, ros.mapping, names::PLAN).unwrap();
+    let planner = Planner::connect(suite.domain);
     let mut regrasps = Vec::new();
     for kind in [
         Request::PLANNER_MIN_CHANGES,
@@ -165,7 +183,7 @@ async fn a_published_task_gets_a_stable_min_regrasp_plan_no_worse_than_the_basel
             seed: 5,
             ..Default::default()
         };
-        let reply = plan(&ros, &planner, request).await;
+        let reply = planner.plan(request).await;
         assert_eq!(
             reply.error_code,
             Response::ERROR_NONE,
@@ -183,8 +201,7 @@ async fn a_published_task_gets_a_stable_min_regrasp_plan_no_worse_than_the_basel
         regrasps[0] <= regrasps[1] && regrasps[0] <= regrasps[2],
         "min-regrasp {regrasps:?}"
     );
-    drop(planner);
-    ros.shutdown().await;
+    planner.close().await;
     suite.stop();
 }
 
@@ -193,9 +210,7 @@ async fn an_inline_circular_cut_is_planned_with_environment_contacts() {
     let suite = Suite::start();
     let core_task = task("circular_cut", 0, "inline-cut");
     let modelled = model_task(&core_task, &OperationLibrary::thesis()).unwrap();
-    let mut ros = RosNode::start(&node_args(suite.domain), "plan_test").unwrap();
-    let planner =
-        create_client::<Request, Response>(&mut ros.node, ros.mapping, names::PLAN).unwrap();
+    let planner = Planner::connect(suite.domain);
     let request = Request {
         use_inline_task: true,
         task: task_to_msg(&core_task, Default::default()),
@@ -205,7 +220,7 @@ async fn an_inline_circular_cut_is_planned_with_environment_contacts() {
         seed: 2,
         ..Default::default()
     };
-    let reply = plan(&ros, &planner, request).await;
+    let reply = planner.plan(request).await;
     assert_eq!(
         reply.error_code,
         Response::ERROR_NONE,
@@ -223,17 +238,14 @@ async fn an_inline_circular_cut_is_planned_with_environment_contacts() {
             .iter()
             .all(|c| !c.environment_contacts.is_empty())
     );
-    drop(planner);
-    ros.shutdown().await;
+    planner.close().await;
     suite.stop();
 }
 
 #[tokio::test(flavor = "multi_thread")]
 async fn bad_plan_requests_get_clear_errors_and_the_planner_keeps_serving() {
     let suite = Suite::start();
-    let mut ros = RosNode::start(&node_args(suite.domain), "plan_test").unwrap();
-    let planner =
-        create_client::<Request, Response>(&mut ros.node, ros.mapping, names::PLAN).unwrap();
+    let planner = Planner::connect(suite.domain);
     let inline = |task: fhrc_core::task::ForcefulTask| Request {
         use_inline_task: true,
         task: task_to_msg(&task, Default::default()),
@@ -302,7 +314,7 @@ async fn bad_plan_requests_get_clear_errors_and_the_planner_keeps_serving() {
         ),
     ];
     for (request, code, needle) in cases {
-        let reply = plan(&ros, &planner, request).await;
+        let reply = planner.plan(request).await;
         assert_eq!(reply.error_code, code, "{}", reply.message);
         assert!(
             reply.message.contains(needle),
@@ -315,7 +327,7 @@ async fn bad_plan_requests_get_clear_errors_and_the_planner_keeps_serving() {
         seed: 1,
         ..inline(task("random_puncturing", 1, "fine"))
     };
-    let reply = plan(&ros, &planner, request).await;
+    let reply = planner.plan(request).await;
     assert_eq!(
         reply.error_code,
         Response::ERROR_NONE,
@@ -323,7 +335,6 @@ async fn bad_plan_requests_get_clear_errors_and_the_planner_keeps_serving() {
         reply.message,
         suite.output()
     );
-    drop(planner);
-    ros.shutdown().await;
+    planner.close().await;
     suite.stop();
 }

@@ -195,10 +195,14 @@ impl<'a> PlanRun<'a> {
             0.05,
             &format!("sampling {} candidate configurations", input.samples),
         );
-        let candidates = self
-            .blocking(&input, move |p, i| p.candidates(i, &environment))
+        let (candidates, cached) = self
+            .blocking(&input, move |p, i| p.cached_candidates(i, &environment))
             .await?;
-        self.layer("candidates");
+        self.layer(if cached {
+            "candidates (cached)"
+        } else {
+            "candidates"
+        });
         self.progress(
             "stability",
             0.3,
@@ -210,7 +214,7 @@ impl<'a> PlanRun<'a> {
         );
         let table = self.stability(&input, &candidates).await?;
         self.layer("stability");
-        let mut all = candidates;
+        let mut all = candidates.to_vec();
         let start = input.start.clone().map(|s| {
             all.push(s);
             all.len() - 1

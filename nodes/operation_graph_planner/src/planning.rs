@@ -18,6 +18,8 @@ use fhrc_ros::convert::{
     BaxterArms, candidate_from_msg, candidate_to_msg, modelled_operation_from_msg,
     modelled_operation_to_msg, object_from_msg, object_to_msg, task_from_msg,
 };
+use std::sync::{Arc, Mutex};
+
 use rand::SeedableRng;
 use rand_chacha::ChaCha8Rng;
 
@@ -80,7 +82,13 @@ pub struct Planning {
     arms: BaxterArms,
     allowed: AllowedCollisions,
     library: OperationLibrary,
+    cache: Mutex<Vec<(String, Arc<Vec<Candidate>>)>>,
 }
+
+/// Candidate sets kept for reuse: a set depends only on the object, the contact mode, the
+/// environment, the count and the seed, not on the operations (the operation graph is
+/// transferable, thesis §5.2.1), so a second plan of the same board skips the sampling.
+const CACHED_CANDIDATE_SETS: usize = 8;
 
 impl Planning {
     /// The state for these settings.
@@ -97,6 +105,7 @@ impl Planning {
             arms,
             allowed,
             library,
+            cache: Mutex::new(Vec::new()),
         })
     }
 
@@ -188,8 +197,36 @@ impl Planning {
         Ok(count)
     }
 
+    /// The candidate configurations of `input` (blocking: IK and collision checks), from the
+    /// cache when the same set was sampled before; `true` when it was.
+    pub fn cached_candidates(
+        &self,
+        input: &PlanInput,
+        environment: &Environment,
+    ) -> Result<(Arc<Vec<Candidate>>, bool), Failure> {
+        let key = format!(
+            "{:?}|{:?}|{:?}|{}|{}",
+            input.object, input.mode, input.environment, input.samples, input.seed
+        );
+        let lock = || {
+            self.cache
+                .lock()
+                .unwrap_or_else(std::sync::PoisonError::into_inner)
+        };
+        if let Some((_, set)) = lock().iter().find(|(k, _)| *k == key) {
+            return Ok((Arc::clone(set), true));
+        }
+        let set = Arc::new(self.candidates(input, environment)?);
+        let mut cache = lock();
+        if cache.len() == CACHED_CANDIDATE_SETS {
+            cache.remove(0);
+        }
+        cache.push((key, Arc::clone(&set)));
+        Ok((set, false))
+    }
+
     /// The candidate configurations of `input` (blocking: IK and collision checks).
-    pub fn candidates(
+    fn candidates(
         &self,
         input: &PlanInput,
         environment: &Environment,
