@@ -11,7 +11,10 @@ use super::conic_model::{ConicOutcome, operation_wrenches};
 use super::contact_qp::PreparedContacts;
 use super::containment::{ContainmentGraph, ContainmentTolerance};
 use super::error::{StabilityError, require_finite};
-use super::find_stable::{FoundStable, find_stable_configs_containment, find_stable_configs_naive};
+use super::find_stable::{
+    FoundStable, find_stable_configs_containment, find_stable_configs_guided,
+    find_stable_configs_naive,
+};
 use super::grasp_lp::PreparedGrasp;
 use super::options::{CheckOptions, GripLimits};
 use super::verdict::Verdict;
@@ -119,8 +122,12 @@ pub fn check_batch(
 pub enum FindStrategy {
     /// Algorithm 3: solve every configuration.
     Naive,
-    /// Algorithm 4: infer verdicts through the containment graph built with this tolerance.
+    /// Algorithm 4 with the guided pick order ([`find_stable_configs_guided`](super::find_stable_configs_guided)),
+    /// each operation's prior being the previous operation's verdicts: infer verdicts through the
+    /// containment graph built with this tolerance. Deterministic (the RNG is not used).
     Containment(ContainmentTolerance),
+    /// Algorithm 4 as in the thesis: configurations picked uniformly at random with the RNG.
+    ContainmentRandom(ContainmentTolerance),
 }
 
 /// The contact check (Eq. 4.3) of every configuration against every operation, with FindStableConfigs
@@ -149,8 +156,12 @@ pub fn check_contact_batch(
         .collect::<Result<Vec<_>, _>>()?;
     let graph = match strategy {
         FindStrategy::Naive => None,
-        FindStrategy::Containment(tol) => Some(ContainmentGraph::build(configs, &tol)),
+        FindStrategy::Containment(tol) | FindStrategy::ContainmentRandom(tol) => {
+            Some(ContainmentGraph::build(configs, &tol))
+        }
     };
+    let guided = matches!(strategy, FindStrategy::Containment(_));
+    let mut prior: Option<Vec<bool>> = None;
     let mut matrix = StabilityMatrix::new(configs.len(), operations.len());
     let n_ops = operations.len();
     for (o, w) in wrenches.iter().enumerate() {
@@ -161,8 +172,12 @@ pub fn check_contact_batch(
         };
         let found: FoundStable = match &graph {
             None => find_stable_configs_naive(configs.len(), &mut check)?,
+            Some(graph) if guided => {
+                find_stable_configs_guided(graph, prior.as_deref(), &mut check)?
+            }
             Some(graph) => find_stable_configs_containment(graph, rng, &mut check)?,
         };
+        prior = Some(found.stable.clone());
         for (c, stable) in found.stable.iter().enumerate() {
             matrix.stable[c * n_ops + o] = *stable;
         }

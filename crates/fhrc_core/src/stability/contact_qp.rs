@@ -29,7 +29,10 @@ use super::verdict::{UnstableReason, Verdict};
 use crate::task::{ModelledOperation, ObjectDescription};
 
 /// A contact configuration prepared for Eq. 4.3: the QP is set up (and factorised symbolically) once;
-/// each wrench only rewrites the equality's right-hand side.
+/// each wrench only rewrites the equality's right-hand side. The environment points are first
+/// reduced exactly to the vertices of their coplanar groups' convex hulls
+/// ([`reduce_coplanar_points`]), so a board on a table costs 4 point contacts however finely its
+/// region is discretised.
 ///
 /// # Complexity
 /// Set-up O(contacts); per wrench one interior-point solve on `3 np + 6 ng` variables.
@@ -68,24 +71,38 @@ struct QpRows {
 }
 
 impl PreparedContacts {
-    /// Validates the input and sets up the QP.
+    /// Validates the input and sets up the QP (environment points reduced by
+    /// [`reduce_coplanar_points`]).
     pub fn new(
         config: &ContactConfiguration,
         object: &ObjectDescription,
         limits: &GripLimits,
         options: &CheckOptions,
     ) -> Result<Self, StabilityError> {
+        Self::build(config, object, limits, options, true)
+    }
+
+    fn build(
+        config: &ContactConfiguration,
+        object: &ObjectDescription,
+        limits: &GripLimits,
+        options: &CheckOptions,
+        reduce: bool,
+    ) -> Result<Self, StabilityError> {
         config.validate()?;
         limits.validate().map_err(|e| e.within("limits"))?;
         let external = ExternalWrench::in_object_frame(&config.object_pose, object, options)?;
         let com = object.centre_of_mass.coords;
         let mut rows = QpRows::new();
-        let points = config
+        let mut environment: Vec<ContactPoint> = config
             .environment
             .iter()
-            .flat_map(|r| &r.points)
-            .chain(&config.presses);
-        for point in points {
+            .flat_map(|r| r.points.iter().copied())
+            .collect();
+        if reduce {
+            environment = reduce_coplanar_points(&environment);
+        }
+        for point in environment.iter().chain(&config.presses) {
             rows.add_point(point, &com, options.friction_model);
         }
         for (g, (_, pose)) in config.grasps.iter().enumerate() {
@@ -179,6 +196,94 @@ pub fn check_contacts(
     options: &CheckOptions,
 ) -> Result<Verdict, StabilityError> {
     PreparedContacts::new(config, object, limits, options)?.check_operation(operation)
+}
+
+/// Two points are in the same coplanar group when their unit normals, friction coefficients and
+/// plane offsets `n . p` agree within this (m or dimensionless).
+const COPLANAR_TOLERANCE: f64 = 1e-12;
+
+/// The point contacts with the same resultant wrench set as `points`: each group of points with the
+/// same unit normal `n`, friction `mu` and plane `n . p = d` is replaced by the vertices of its 2-D
+/// convex hull (points inside it or on its edges dropped); other points are kept. Order is kept
+/// within the kept points of a group, groups in order of their first point.
+///
+/// Exactness (the verdict of Eq. 4.3 is unchanged, thesis §4.2.2): every friction cone of a group is
+/// the same convex cone `K` (same `n`, `mu`, hence the same inscribed pyramid too). A force `f` in `K`
+/// at a point `p = sum_k l_k v_k` (`l_k >= 0`, `sum_k l_k = 1`, `v_k` hull vertices) is replaced by
+/// the forces `l_k f` (in `K`, a cone) at the `v_k`: their resultant force is `sum_k l_k f = f` and
+/// their moment about any centre `c` is `sum_k (v_k - c) x l_k f = (p - c) x f`. So every wrench the
+/// full group can apply the vertices can apply too, and conversely (the vertices are among the
+/// points); the set of feasible `G h` is the same, hence feasibility for every external wrench.
+/// Only the optimal `h^T h` (not part of the verdict) can change.
+///
+/// # Complexity
+/// O(n g) to group `n` points into `g` groups, O(m log m) per group of `m` points.
+pub fn reduce_coplanar_points(points: &[ContactPoint]) -> Vec<ContactPoint> {
+    let mut groups: Vec<Vec<ContactPoint>> = Vec::new();
+    for point in points {
+        match groups.iter_mut().find(|g| coplanar_alike(&g[0], point)) {
+            Some(group) => group.push(*point),
+            None => groups.push(vec![*point]),
+        }
+    }
+    groups.iter().flat_map(|g| hull_vertices(g)).collect()
+}
+
+fn coplanar_alike(a: &ContactPoint, b: &ContactPoint) -> bool {
+    let (na, nb) = (a.normal.normalize(), b.normal.normalize());
+    (na - nb).norm() <= COPLANAR_TOLERANCE
+        && (a.friction - b.friction).abs() <= COPLANAR_TOLERANCE
+        && (na.dot(&a.position.coords) - na.dot(&b.position.coords)).abs() <= COPLANAR_TOLERANCE
+}
+
+/// The vertices of the 2-D convex hull of a coplanar group (Andrew's monotone chain in the plane's
+/// tangent coordinates), in input order; the group itself when it has fewer than 3 points.
+fn hull_vertices(group: &[ContactPoint]) -> Vec<ContactPoint> {
+    if group.len() < 3 {
+        return group.to_vec();
+    }
+    let (t1, t2) = tangents(&group[0].normal.normalize());
+    let uv: Vec<(f64, f64)> = group
+        .iter()
+        .map(|p| (t1.dot(&p.position.coords), t2.dot(&p.position.coords)))
+        .collect();
+    let mut order: Vec<usize> = (0..group.len()).collect();
+    // `partial_cmp`, not `total_cmp`: -0.0 and +0.0 must sort as equal (finite, validated input).
+    let cmp = |x: f64, y: f64| x.partial_cmp(&y).unwrap_or(std::cmp::Ordering::Equal);
+    order.sort_by(|&a, &b| cmp(uv[a].0, uv[b].0).then(cmp(uv[a].1, uv[b].1)));
+    let mut keep = vec![false; group.len()];
+    for chain in [half_hull(&order, &uv), half_hull(&reversed(&order), &uv)] {
+        for k in chain {
+            keep[k] = true;
+        }
+    }
+    (0..group.len())
+        .filter(|&k| keep[k])
+        .map(|k| group[k])
+        .collect()
+}
+
+fn reversed(order: &[usize]) -> Vec<usize> {
+    order.iter().rev().copied().collect()
+}
+
+/// One monotone chain: the indices of `order` on the hull, turning strictly left (collinear points
+/// dropped; of equal points one per chain, so a vertex may be kept twice, which is harmless).
+fn half_hull(order: &[usize], uv: &[(f64, f64)]) -> Vec<usize> {
+    let cross = |o: usize, a: usize, b: usize| {
+        (uv[a].0 - uv[o].0) * (uv[b].1 - uv[o].1) - (uv[a].1 - uv[o].1) * (uv[b].0 - uv[o].0)
+    };
+    let mut chain: Vec<usize> = Vec::new();
+    for &k in order {
+        if chain.last().is_some_and(|&last| uv[last] == uv[k]) {
+            continue;
+        }
+        while chain.len() >= 2 && cross(chain[chain.len() - 2], chain[chain.len() - 1], k) <= 0.0 {
+            chain.pop();
+        }
+        chain.push(k);
+    }
+    chain
 }
 
 /// Two unit tangents `t1, t2` with `(t1, t2, n)` right-handed.
@@ -296,5 +401,137 @@ impl QpRows {
             Ok(solver) => (Qp::Ready(Box::new(solver)), b),
             Err(_) => (Qp::Failed, b),
         }
+    }
+}
+
+#[cfg(test)]
+mod tests {
+    use nalgebra::{Point3, UnitQuaternion};
+    use rand::{RngExt, SeedableRng};
+    use rand_chacha::ChaCha8Rng;
+
+    use super::*;
+    use crate::stability::ContactRegion;
+    use crate::task::patterns::Board;
+
+    fn grid_point(x: f64, y: f64) -> ContactPoint {
+        ContactPoint {
+            position: Point3::new(x, y, -0.01),
+            normal: -Vector3::z(),
+            friction: 0.5,
+        }
+    }
+
+    #[test]
+    fn a_grid_reduces_to_its_corners() {
+        let points: Vec<_> = (0..5)
+            .flat_map(|i| (0..4).map(move |j| grid_point(0.1 * i as f64, 0.1 * j as f64)))
+            .collect();
+        let reduced = reduce_coplanar_points(&points);
+        assert_eq!(reduced.len(), 4);
+        for corner in [(0.0, 0.0), (0.4, 0.0), (0.0, 0.3), (0.4, 0.3)] {
+            let c = grid_point(corner.0, corner.1).position;
+            assert!(reduced.iter().any(|p| (p.position - c).norm() < 1e-12));
+        }
+    }
+
+    #[test]
+    fn signed_zeros_do_not_break_the_hull() {
+        let mut points = Vec::new();
+        for x in [-0.2, -0.1, -0.0, 0.0, 0.1, 0.2] {
+            for y in [-0.1, -0.0, 0.0] {
+                points.push(grid_point(x, y));
+            }
+        }
+        let reduced = reduce_coplanar_points(&points);
+        let mut corners: Vec<(f64, f64)> = reduced
+            .iter()
+            .map(|p| (p.position.x + 0.0, p.position.y + 0.0))
+            .collect();
+        corners.sort_by(|a, b| a.partial_cmp(b).unwrap());
+        corners.dedup();
+        assert_eq!(
+            corners,
+            [(-0.2, -0.1), (-0.2, 0.0), (0.2, -0.1), (0.2, 0.0)]
+        );
+    }
+
+    #[test]
+    fn other_normals_or_planes_are_kept_apart() {
+        let mut side = grid_point(0.3, 0.0);
+        side.normal = Vector3::x();
+        let mut higher = grid_point(0.1, 0.1);
+        higher.position.z = 0.01;
+        let points = [
+            grid_point(0.0, 0.0),
+            grid_point(0.2, 0.0),
+            grid_point(0.1, 0.0),
+            side,
+            higher,
+        ];
+        let reduced = reduce_coplanar_points(&points);
+        assert_eq!(
+            reduced.len(),
+            4,
+            "the collinear middle point goes, the others stay"
+        );
+    }
+
+    /// A random region on the board's bottom face, a press maybe, the board tilted at random.
+    fn random_config(rng: &mut ChaCha8Rng) -> ContactConfiguration {
+        let count = rng.random_range(3..25);
+        let points = (0..count)
+            .map(|_| grid_point(rng.random_range(-0.3..0.3), rng.random_range(-0.2..0.2)))
+            .collect();
+        let presses = if rng.random_bool(0.5) {
+            vec![ContactPoint {
+                position: Point3::new(rng.random_range(-0.3..0.3), 0.0, 0.01),
+                normal: Vector3::z(),
+                friction: 0.5,
+            }]
+        } else {
+            vec![]
+        };
+        let tilt = UnitQuaternion::from_euler_angles(rng.random_range(-0.6..0.6), 0.0, 0.0);
+        ContactConfiguration {
+            object_pose: Isometry3::from_parts(Default::default(), tilt),
+            environment: vec![ContactRegion {
+                surface: "table_top".into(),
+                points,
+            }],
+            presses,
+            grasps: vec![],
+        }
+    }
+
+    #[test]
+    fn reduction_keeps_every_verdict_on_random_sets() {
+        let mut rng = ChaCha8Rng::seed_from_u64(17);
+        let (object, limits) = (Board::default().object(), GripLimits::thesis());
+        let (mut stable, mut total) = (0, 0);
+        for _ in 0..150 {
+            let config = random_config(&mut rng);
+            for model in [FrictionModel::Cone, FrictionModel::pyramid()] {
+                let options = CheckOptions {
+                    friction_model: model,
+                    ..CheckOptions::default()
+                };
+                let build = |reduce| {
+                    PreparedContacts::build(&config, &object, &limits, &options, reduce).unwrap()
+                };
+                let (mut full, mut reduced) = (build(false), build(true));
+                for _ in 0..4 {
+                    let w = Vector6::from_fn(|_, _| rng.random_range(-8.0..8.0));
+                    let (a, b) = (full.solve(&w).unwrap(), reduced.solve(&w).unwrap());
+                    assert_eq!(a.is_ok(), b.is_ok(), "{config:?} {w:?}");
+                    stable += usize::from(a.is_ok());
+                    total += 1;
+                }
+            }
+        }
+        assert!(
+            stable > total / 10 && stable < total * 9 / 10,
+            "{stable} of {total}"
+        );
     }
 }

@@ -1,5 +1,6 @@
 //! FindStableConfigs (thesis §6.3): the naive stability check of every configuration (Algorithm 3)
-//! and the containment-based one (Algorithm 4), which infers verdicts through the containment graph.
+//! and the containment-based one (Algorithm 4), which infers verdicts through the containment graph,
+//! with the thesis' random pick order or our guided one ([`find_stable_configs_guided`]).
 
 use rand::{Rng, RngExt};
 
@@ -106,4 +107,184 @@ pub fn find_stable_configs_containment<E>(
         }
     }
     Ok(found)
+}
+
+/// Remaining-neighbour counts for the guided pick order.
+struct Counts {
+    predecessors: Vec<usize>,
+    successors: Vec<usize>,
+}
+
+impl Counts {
+    fn new(graph: &ContainmentGraph) -> Self {
+        let n = graph.len();
+        Self {
+            predecessors: (0..n).map(|i| graph.predecessors(i).len()).collect(),
+            successors: (0..n).map(|i| graph.successors(i).len()).collect(),
+        }
+    }
+
+    /// Bookkeeping when `i` leaves the remaining set.
+    fn remove(&mut self, graph: &ContainmentGraph, i: usize) {
+        for &p in graph.predecessors(i) {
+            self.successors[p] -= 1;
+        }
+        for &s in graph.successors(i) {
+            self.predecessors[s] -= 1;
+        }
+    }
+}
+
+/// The probability given to a configuration predicted stable (or `1 -` it, unstable) by the prior.
+const PRIOR_CONFIDENCE: f64 = 0.9;
+
+/// Algorithm 4 with a guided pick order (our improvement of the thesis' uniformly random choice,
+/// §6.3.2): each step solves the remaining configuration that decides the most others in
+/// expectation, `p_i r_pred(i) + (1 - p_i) r_succ(i)`, where `r_pred` / `r_succ` count its remaining
+/// predecessors (decided stable if it is stable) and successors (decided unstable if it is not),
+/// and `p_i` is its chance of being stable: [`PRIOR_CONFIDENCE`] (or `1 -` it) when `prior`
+/// predicts it (e.g. its verdict for the previous operation of the task), else the stable fraction
+/// of the configurations solved so far (Laplace-smoothed). Ties go to the lowest index, so the
+/// result is deterministic.
+///
+/// Exactness: the order only changes which configurations are solved, never how a verdict is
+/// inferred: a configuration is decided either by solving it, or as a predecessor of a solved
+/// stable one (Property 1), or as a successor of a solved unstable one (Property 2), exactly as in
+/// [`find_stable_configs_containment`]. So, with a `check` monotone under containment, the result
+/// equals Algorithm 3's for every order.
+///
+/// # Complexity
+/// At most `graph.len()` checks, O(graph.len()) per pick and O(edges) bookkeeping.
+pub fn find_stable_configs_guided<E>(
+    graph: &ContainmentGraph,
+    prior: Option<&[bool]>,
+    mut check: impl FnMut(usize) -> Result<bool, E>,
+) -> Result<FoundStable, E> {
+    let count = graph.len();
+    let mut found = FoundStable {
+        stable: vec![false; count],
+        checked: vec![false; count],
+        ..FoundStable::default()
+    };
+    let mut remaining = Remaining::new(count);
+    let mut counts = Counts::new(graph);
+    let mut stable_solved = 0;
+    while !remaining.items.is_empty() {
+        let rate = (stable_solved as f64 + 1.0) / (found.solved as f64 + 2.0);
+        let q = best_pick(&remaining, &counts, prior, rate);
+        take(&mut remaining, &mut counts, graph, q);
+        found.solved += 1;
+        found.checked[q] = true;
+        if check(q)? {
+            stable_solved += 1;
+            found.stable[q] = true;
+            for &p in graph.predecessors(q) {
+                if take(&mut remaining, &mut counts, graph, p) {
+                    found.stable[p] = true;
+                    found.activated += 1;
+                }
+            }
+        } else {
+            for &s in graph.successors(q) {
+                found.blocked += usize::from(take(&mut remaining, &mut counts, graph, s));
+            }
+        }
+    }
+    Ok(found)
+}
+
+fn take(
+    remaining: &mut Remaining,
+    counts: &mut Counts,
+    graph: &ContainmentGraph,
+    i: usize,
+) -> bool {
+    let removed = remaining.remove(i);
+    if removed {
+        counts.remove(graph, i);
+    }
+    removed
+}
+
+/// The remaining configuration of the largest expected number of decided others (lowest index on
+/// ties).
+fn best_pick(remaining: &Remaining, counts: &Counts, prior: Option<&[bool]>, rate: f64) -> usize {
+    let score = |i: usize| {
+        let p = match prior {
+            Some(prior) if prior[i] => PRIOR_CONFIDENCE,
+            Some(_) => 1.0 - PRIOR_CONFIDENCE,
+            None => rate,
+        };
+        p * counts.predecessors[i] as f64 + (1.0 - p) * counts.successors[i] as f64
+    };
+    let mut best = (f64::NEG_INFINITY, usize::MAX);
+    for &i in &remaining.items {
+        let s = score(i);
+        if s > best.0 || (s == best.0 && i < best.1) {
+            best = (s, i);
+        }
+    }
+    best.1
+}
+
+#[cfg(test)]
+mod guided_tests {
+    use nalgebra::{Isometry3, Point3, Vector3};
+    use rand::{RngExt, SeedableRng};
+    use rand_chacha::ChaCha8Rng;
+
+    use super::*;
+    use crate::stability::{
+        ContactConfiguration, ContactPoint, ContactRegion, ContainmentTolerance,
+    };
+
+    /// Configurations on random subsets of 6 points, and a monotone verdict: stable iff the subset
+    /// holds at least `need` of the first 4 points.
+    fn instance(rng: &mut ChaCha8Rng) -> (Vec<ContactConfiguration>, Vec<bool>) {
+        let need = rng.random_range(1..4);
+        let (configs, stable) = (0..60)
+            .map(|_| {
+                let mask: u32 = rng.random_range(0..64);
+                let points = (0..6)
+                    .filter(|k| mask & (1 << k) != 0)
+                    .map(|k| ContactPoint {
+                        position: Point3::new(0.1 * k as f64, 0.0, 0.0),
+                        normal: -Vector3::z(),
+                        friction: 0.5,
+                    })
+                    .collect();
+                let config = ContactConfiguration {
+                    object_pose: Isometry3::identity(),
+                    environment: vec![ContactRegion {
+                        surface: "table".into(),
+                        points,
+                    }],
+                    presses: vec![],
+                    grasps: vec![],
+                };
+                (config, (mask & 0b1111).count_ones() >= need)
+            })
+            .unzip();
+        (configs, stable)
+    }
+
+    #[test]
+    fn guided_order_gives_the_naive_result_with_or_without_a_prior() {
+        let mut rng = ChaCha8Rng::seed_from_u64(4);
+        for _ in 0..50 {
+            let (configs, truth) = instance(&mut rng);
+            let graph = ContainmentGraph::build(&configs, &ContainmentTolerance::default());
+            let check = |i: usize| Ok::<bool, ()>(truth[i]);
+            let naive = find_stable_configs_naive(configs.len(), check).unwrap();
+            let prior: Vec<bool> = (0..configs.len()).map(|_| rng.random_bool(0.5)).collect();
+            for prior in [None, Some(prior.as_slice())] {
+                let guided = find_stable_configs_guided(&graph, prior, check).unwrap();
+                assert_eq!(guided.stable, naive.stable);
+                assert_eq!(
+                    guided.solved + guided.activated + guided.blocked,
+                    configs.len()
+                );
+            }
+        }
+    }
 }

@@ -37,11 +37,14 @@ pub use configuration::{
     GripperState, Side,
 };
 pub use conic_model::{check_grasp, operation_wrenches};
-pub use contact_qp::{PreparedContacts, check_contacts};
+pub use contact_qp::{PreparedContacts, check_contacts, reduce_coplanar_points};
 pub use containment::{ContainmentGraph, ContainmentTolerance, contains};
 pub use error::StabilityError;
 pub use external_wrench::ExternalWrench;
-pub use find_stable::{FoundStable, find_stable_configs_containment, find_stable_configs_naive};
+pub use find_stable::{
+    FoundStable, find_stable_configs_containment, find_stable_configs_guided,
+    find_stable_configs_naive,
+};
 pub use grasp_lp::{PreparedGrasp, QUANTITIES, WrenchMargin};
 pub use options::{CheckOptions, DEFAULT_PYRAMID_SIDES, FrictionModel, GripLimits};
 pub use verdict::{Bound, MARGIN_TOLERANCE, UnstableReason, Verdict};
