@@ -8,7 +8,8 @@ use super::candidate::{ArmContact, ArmState, Candidate};
 use super::error::GraphError;
 use crate::experiments::CollisionFilter;
 use crate::experiments::{
-    GraspSampler, GraspSamplingSettings, SampledConfiguration, sample_grasp_configuration,
+    GraspMode, GraspSampler, GraspSamplingSettings, SampledConfiguration,
+    sample_grasp_configuration,
 };
 use crate::robot::collision::{AllowedCollisions, Environment};
 use crate::robot::{ARM_DOF, Arm, FixedChain, RobotError, RobotModel};
@@ -26,6 +27,13 @@ pub struct GraspCandidateSettings {
     /// cuts in other directions of the board need it turned (e.g. `[pi/2, 0, pi/4, -pi/4]`).
     /// Empty: `sampling.object_yaw`.
     pub object_yaws: Vec<f64>,
+    /// Bimanual mode: reachable grasps sampled per arm (0, the default: `2 sqrt(count)`, at least
+    /// 10). Each bimanual candidate pairs one of the left arm's with one of the right arm's, so
+    /// candidates share grasps and a regrasp can move one gripper only (a link of weight 1, thesis
+    /// Fig. 5.5(b)); with both grasps drawn afresh for every candidate no two candidates would share
+    /// one. The arms' IK problems are independent with the board at a fixed pose, so pairing loses
+    /// nothing.
+    pub grasps_per_arm: usize,
     /// Sampling attempts allowed per candidate wanted before giving up (default 40): an attempt
     /// fails when an arm cannot reach its grasp, the grippers are too close or something collides.
     pub attempts_per_candidate: usize,
@@ -38,6 +46,7 @@ impl Default for GraspCandidateSettings {
         Self {
             count: 300,
             object_yaws: Vec::new(),
+            grasps_per_arm: 0,
             attempts_per_candidate: 40,
             sampling: GraspSamplingSettings::default(),
         }
@@ -83,9 +92,12 @@ pub fn grasp_candidates(
     settings: &GraspCandidateSettings,
     rng: &mut impl Rng,
 ) -> Result<Vec<Candidate>, GraphError> {
-    let samplers = samplers(settings)?;
     let shape = settings.sampling.board.object().shape;
     let filter = CollisionFilter::new(model, allowed, environment, &shape)?;
+    if settings.sampling.mode == GraspMode::Bimanual {
+        return paired_candidates(&filter, settings, rng);
+    }
+    let samplers = samplers(settings, settings.sampling.mode)?;
     let attempts = settings
         .count
         .saturating_mul(settings.attempts_per_candidate);
@@ -115,8 +127,100 @@ pub fn grasp_candidates(
     Ok(candidates)
 }
 
-/// One sampler per object yaw.
-fn samplers(settings: &GraspCandidateSettings) -> Result<Vec<GraspSampler>, GraphError> {
+/// Bimanual candidates from pairs of unimanual grasps, per object yaw (see
+/// [`GraspCandidateSettings::grasps_per_arm`]).
+fn paired_candidates(
+    filter: &CollisionFilter,
+    settings: &GraspCandidateSettings,
+    rng: &mut impl Rng,
+) -> Result<Vec<Candidate>, GraphError> {
+    let per_arm = match settings.grasps_per_arm {
+        0 => ((2.0 * (settings.count as f64).sqrt()).ceil() as usize).max(10),
+        n => n,
+    };
+    let attempts = per_arm.saturating_mul(settings.attempts_per_candidate);
+    let lefts = samplers(settings, GraspMode::Left)?;
+    let rights = samplers(settings, GraspMode::Right)?;
+    let mut pairs = Vec::new();
+    for (yaw, (left, right)) in lefts.iter().zip(&rights).enumerate() {
+        let l = arm_grasps(left, filter, per_arm, attempts, rng)?;
+        let r = arm_grasps(right, filter, per_arm, attempts, rng)?;
+        for (i, a) in l.iter().enumerate() {
+            pairs.extend(
+                r.iter()
+                    .enumerate()
+                    .map(|(j, b)| (yaw, i, j, a.clone(), b.clone())),
+            );
+        }
+    }
+    shuffle(&mut pairs, rng);
+    let separation = settings.sampling.min_gripper_separation;
+    let mut candidates = Vec::with_capacity(settings.count);
+    for (yaw, i, j, left, right) in pairs {
+        if candidates.len() == settings.count {
+            break;
+        }
+        let distance = (left.arms[0].grasp.pose.translation.vector
+            - right.arms[0].grasp.pose.translation.vector)
+            .norm();
+        let both = SampledConfiguration {
+            configuration: GraspConfiguration {
+                object_pose: left.configuration.object_pose,
+                grippers: [left.configuration.grippers, right.configuration.grippers].concat(),
+            },
+            arms: vec![left.arms[0], right.arms[0]],
+        };
+        if distance >= separation && filter.is_collision_free(&both)? {
+            let id = format!("grasp-y{yaw}-l{i}-r{j}");
+            candidates.push(candidate_from_sample(&both, id));
+        }
+    }
+    if candidates.len() < settings.count {
+        return Err(GraphError::BadSetting {
+            field: "count".into(),
+            reason: format!(
+                "only {} collision-free pairs of reachable grasps ({per_arm} per arm); ask for fewer, raise grasps_per_arm or move the object",
+                candidates.len()
+            ),
+        });
+    }
+    Ok(candidates)
+}
+
+/// `wanted` collision-free reachable unimanual grasps of one arm (fewer when `attempts` run out).
+fn arm_grasps(
+    sampler: &GraspSampler,
+    filter: &CollisionFilter,
+    wanted: usize,
+    attempts: usize,
+    rng: &mut impl Rng,
+) -> Result<Vec<SampledConfiguration>, GraphError> {
+    let mut grasps = Vec::with_capacity(wanted);
+    for _ in 0..attempts {
+        if grasps.len() == wanted {
+            break;
+        }
+        if let Some(sample) = sample_grasp_configuration(sampler, rng)?
+            && filter.is_collision_free(&sample)?
+        {
+            grasps.push(sample);
+        }
+    }
+    Ok(grasps)
+}
+
+/// Fisher-Yates with `rng`.
+fn shuffle<T>(items: &mut [T], rng: &mut impl Rng) {
+    for i in (1..items.len()).rev() {
+        items.swap(i, rng.random_range(0..=i));
+    }
+}
+
+/// One sampler per object yaw, drawing grasps for `mode`.
+fn samplers(
+    settings: &GraspCandidateSettings,
+    mode: GraspMode,
+) -> Result<Vec<GraspSampler>, GraphError> {
     let yaws = if settings.object_yaws.is_empty() {
         vec![settings.sampling.object_yaw]
     } else {
@@ -133,6 +237,7 @@ fn samplers(settings: &GraspCandidateSettings) -> Result<Vec<GraspSampler>, Grap
             }
             let sampling = GraspSamplingSettings {
                 object_yaw,
+                mode,
                 ..settings.sampling
             };
             Ok(GraspSampler::baxter(sampling)?)

@@ -1,13 +1,13 @@
 //! Drilling task patterns: a drilling grid and drilling & cutting (thesis §5.3.1, Fig. 5.12).
 
 use nalgebra::{Point2, Vector2};
-use rand::Rng;
+use rand::{Rng, RngExt};
 use serde::{Deserialize, Serialize};
 
 use super::board::{
     Board, bad_pattern, board_task, cuts_on_top, pushes_on_top, require_count, require_positive,
 };
-use super::paths::{random_angle, random_point, random_segment_end, segment_samples};
+use super::paths::{random_point, random_segment_end, segment_samples};
 use super::puncturing::MAX_PLACEMENT_ATTEMPTS;
 use crate::task::error::TaskError;
 use crate::task::forceful_task::ForcefulTask;
@@ -89,6 +89,12 @@ pub struct DrillingAndCutting {
     pub cut_count: usize,
     /// Shortest cut, m (default 0.15).
     pub min_cut_length: f64,
+    /// Largest angle between the cut and the board's x axis (its length), rad (default pi/12; pi:
+    /// any direction). The thesis does not give the cut's direction (Fig. 5.12 shows one along the
+    /// board). With its grip limits (13 N along an edge, 100 N palm push) a 45 N cut is held only by
+    /// palms pushing along it, and at the task pose Baxter reaches the board's short edges, so a cut
+    /// across the board has no stable grasp configuration.
+    pub max_cut_angle: f64,
 }
 
 impl Default for DrillingAndCutting {
@@ -98,6 +104,7 @@ impl Default for DrillingAndCutting {
             drill_count: 4,
             cut_count: 10,
             min_cut_length: 0.15,
+            max_cut_angle: std::f64::consts::PI / 12.0,
         }
     }
 }
@@ -109,6 +116,7 @@ impl DrillingAndCutting {
         require_count("drill_count", self.drill_count, 1)?;
         require_count("cut_count", self.cut_count, 1)?;
         require_positive("min_cut_length", self.min_cut_length)?;
+        require_positive("max_cut_angle", self.max_cut_angle)?;
         let half = self.board.usable_half_extents();
         let holes: Vec<Point2<f64>> = (0..self.drill_count)
             .map(|_| random_point(rng, &half))
@@ -140,7 +148,13 @@ impl DrillingAndCutting {
     ) -> Result<(Point2<f64>, Point2<f64>), TaskError> {
         for _ in 0..MAX_PLACEMENT_ATTEMPTS {
             let start = random_point(rng, half);
-            let angle = random_angle(rng);
+            let spread = self.max_cut_angle.min(std::f64::consts::PI);
+            let reverse = if rng.random_bool(0.5) {
+                std::f64::consts::PI
+            } else {
+                0.0
+            };
+            let angle = reverse + spread * (2.0 * rng.random::<f64>() - 1.0);
             if let Some(end) = random_segment_end(rng, &start, angle, self.min_cut_length, half) {
                 return Ok((start, end));
             }
