@@ -4,7 +4,9 @@ use std::process::ExitCode;
 
 use clap::{Args, Subcommand, ValueEnum};
 use fhrc_core::experiments::conic_vs_ideal::{Settings, format_table, run};
-use fhrc_core::experiments::{CollisionFilter, GraspMode};
+use fhrc_core::experiments::{
+    CollisionFilter, GraspMode, config_changes, containment_timing, regrasps,
+};
 use fhrc_core::robot::RobotModel;
 use fhrc_core::robot::collision::AllowedCollisions;
 
@@ -14,6 +16,78 @@ pub enum ExperimentCommand {
     /// Thesis 4.4.2: configurations stable under the idealized model that stay stable under the
     /// conic model (thesis: 39, 41 and 49 of 50 for cutting, drilling, puncturing), and the cost.
     ConicVsIdeal(ConicVsIdealArgs),
+    /// Thesis table 5.1: regrasps of the random, greedy and min-regrasp planners on random-
+    /// puncturing, V-puncturing and drilling & cutting tasks.
+    Regrasps(RegraspsArgs),
+    /// Thesis table 6.1: configuration changes of the baseline and proposed planners on tasks 1-4.
+    ConfigChanges(ConfigChangesArgs),
+    /// Thesis tables 6.2 and 6.3: naive vs containment-based stability tables, containment-graph
+    /// and operation-graph build times.
+    Containment(ContainmentArgs),
+}
+
+/// Options of `regrasps`.
+#[derive(Debug, Args)]
+pub struct RegraspsArgs {
+    /// Print the rows as JSON.
+    #[arg(long)]
+    json: bool,
+    /// Seed of every random choice.
+    #[arg(long, default_value_t = 1)]
+    seed: u64,
+    /// Random tasks per family (the thesis: 100).
+    #[arg(long, default_value_t = 100)]
+    tasks: usize,
+    /// Grasp candidates sampled per task.
+    #[arg(long, default_value_t = 300)]
+    samples: usize,
+    /// The board's turns about base z at its task pose, rad, comma-separated (default: the
+    /// configured one, pi/2).
+    #[arg(long, value_delimiter = ',')]
+    object_yaws: Vec<f64>,
+    /// Reachable grasps sampled per arm (0: 2 sqrt(samples)).
+    #[arg(long, default_value_t = 0)]
+    grasps_per_arm: usize,
+    /// Write the first task's min-regrasp plan of each family as SVG into this directory.
+    #[arg(long)]
+    svg_dir: Option<PathBuf>,
+}
+
+/// Options of `config-changes`.
+#[derive(Debug, Args)]
+pub struct ConfigChangesArgs {
+    /// Print the rows as JSON.
+    #[arg(long)]
+    json: bool,
+    /// Seed of every random choice.
+    #[arg(long, default_value_t = 1)]
+    seed: u64,
+    /// Candidate set sizes |Qs|, comma-separated.
+    #[arg(long, value_delimiter = ',', default_values_t = [144, 560, 1172])]
+    sizes: Vec<usize>,
+    /// Tasks (1-4), comma-separated.
+    #[arg(long, value_delimiter = ',', default_values_t = [1, 2, 3, 4])]
+    tasks: Vec<usize>,
+}
+
+/// Options of `containment`.
+#[derive(Debug, Args)]
+pub struct ContainmentArgs {
+    /// Print the rows as JSON.
+    #[arg(long)]
+    json: bool,
+    /// Seed of every random choice (the same sets as `config-changes` with the same seed).
+    #[arg(long, default_value_t = 1)]
+    seed: u64,
+    /// Candidate set sizes |Qs|, comma-separated.
+    #[arg(long, value_delimiter = ',', default_values_t = [144, 560, 1172])]
+    sizes: Vec<usize>,
+    /// Tasks (1-4), comma-separated.
+    #[arg(long, value_delimiter = ',', default_values_t = [1, 2, 3, 4])]
+    tasks: Vec<usize>,
+    /// Timed runs averaged per task and size (the thesis: 50).
+    #[arg(long, default_value_t = 1)]
+    repeats: usize,
 }
 
 /// Options of `conic-vs-ideal`.
@@ -55,7 +129,81 @@ enum Mode {
 pub fn run_command(command: ExperimentCommand) -> Result<ExitCode, String> {
     match command {
         ExperimentCommand::ConicVsIdeal(args) => conic_vs_ideal(&args),
+        ExperimentCommand::Regrasps(args) => regrasps(&args),
+        ExperimentCommand::ConfigChanges(args) => config_changes(&args),
+        ExperimentCommand::Containment(args) => containment(&args),
     }
+}
+
+fn print_rows<T: serde::Serialize>(
+    json: bool,
+    rows: &T,
+    table: impl FnOnce() -> String,
+) -> Result<(), String> {
+    if json {
+        println!(
+            "{}",
+            serde_json::to_string_pretty(rows).map_err(|e| e.to_string())?
+        );
+    } else {
+        print!("{}", table());
+    }
+    Ok(())
+}
+
+fn regrasps(args: &RegraspsArgs) -> Result<ExitCode, String> {
+    let mut settings = regrasps::Settings {
+        seed: args.seed,
+        tasks_per_family: args.tasks,
+        pictures: args.svg_dir.is_some(),
+        ..regrasps::Settings::default()
+    };
+    settings.candidates.count = args.samples;
+    settings
+        .candidates
+        .object_yaws
+        .clone_from(&args.object_yaws);
+    settings.candidates.grasps_per_arm = args.grasps_per_arm;
+    let outcome = regrasps::run(&settings).map_err(|e| e.to_string())?;
+    if let Some(dir) = &args.svg_dir {
+        std::fs::create_dir_all(dir)
+            .map_err(|e| format!("cannot create {}: {e}", dir.display()))?;
+        for picture in &outcome.pictures {
+            let path = dir.join(format!("{}.svg", picture.name));
+            std::fs::write(&path, &picture.svg)
+                .map_err(|e| format!("cannot write {}: {e}", path.display()))?;
+            eprintln!("wrote {}", path.display());
+        }
+    }
+    print_rows(args.json, &outcome.rows, || {
+        regrasps::format_table(&outcome.rows)
+    })?;
+    Ok(ExitCode::SUCCESS)
+}
+
+fn config_changes(args: &ConfigChangesArgs) -> Result<ExitCode, String> {
+    let settings = config_changes::Settings {
+        seed: args.seed,
+        sizes: args.sizes.clone(),
+        tasks: args.tasks.clone(),
+        ..config_changes::Settings::default()
+    };
+    let rows = config_changes::run(&settings).map_err(|e| e.to_string())?;
+    print_rows(args.json, &rows, || config_changes::format_table(&rows))?;
+    Ok(ExitCode::SUCCESS)
+}
+
+fn containment(args: &ContainmentArgs) -> Result<ExitCode, String> {
+    let settings = containment_timing::Settings {
+        seed: args.seed,
+        sizes: args.sizes.clone(),
+        tasks: args.tasks.clone(),
+        repeats: args.repeats,
+        ..containment_timing::Settings::default()
+    };
+    let rows = containment_timing::run(&settings).map_err(|e| e.to_string())?;
+    print_rows(args.json, &rows, || containment_timing::format_table(&rows))?;
+    Ok(ExitCode::SUCCESS)
 }
 
 fn conic_vs_ideal(args: &ConicVsIdealArgs) -> Result<ExitCode, String> {

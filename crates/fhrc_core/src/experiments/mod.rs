@@ -11,9 +11,12 @@
 
 mod board_grasps;
 mod collision_filter;
+pub mod config_changes;
 pub mod conic_vs_ideal;
+pub mod containment_timing;
 mod error;
 mod grasp_configurations;
+pub mod regrasps;
 
 pub use board_grasps::{
     BoardEdge, EdgeGrasp, EdgeGraspSettings, grasp_frame_for, sample_edge_grasp,
