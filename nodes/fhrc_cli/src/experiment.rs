@@ -39,11 +39,11 @@ pub struct RegraspsArgs {
     #[arg(long, default_value_t = 100)]
     tasks: usize,
     /// Grasp candidates sampled per task.
-    #[arg(long, default_value_t = 300)]
+    #[arg(long, default_value_t = 4000)]
     samples: usize,
-    /// The board's turns about base z at its task pose, rad, comma-separated (default: the
-    /// configured one, pi/2).
-    #[arg(long, value_delimiter = ',')]
+    /// The board's turns about base z at its task pose, rad, comma-separated: its short edges on
+    /// Baxter's left and right (pi/2), then its long edges (0).
+    #[arg(long, value_delimiter = ',', default_values_t = [std::f64::consts::FRAC_PI_2, 0.0])]
     object_yaws: Vec<f64>,
     /// Reachable grasps sampled per arm (0: 2 sqrt(samples)).
     #[arg(long, default_value_t = 0)]

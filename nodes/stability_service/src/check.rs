@@ -119,13 +119,16 @@ impl StabilityService {
         let stability =
             |e: fhrc_core::stability::StabilityError| (Response::ERROR_BAD_REQUEST, e.to_string());
         let grasp_configs: Vec<_> = batch.grasps.iter().map(|(_, c)| c.clone()).collect();
-        let grasp = check_batch(
-            &batch.object,
-            &grasp_configs,
-            &batch.operations,
-            &self.limits,
-            &batch.options,
-        )
+        let threads = self.settings.threads;
+        let grasp = by_operation_chunks(&batch.operations, threads, |operations| {
+            check_batch(
+                &batch.object,
+                &grasp_configs,
+                operations,
+                &self.limits,
+                &batch.options,
+            )
+        })
         .map_err(stability)?;
         let contact_configs: Vec<_> = batch.contacts.iter().map(|(_, c)| c.clone()).collect();
         let strategy = if request.use_containment {
@@ -133,16 +136,18 @@ impl StabilityService {
         } else {
             FindStrategy::Naive
         };
-        let mut rng = rand_chacha::ChaCha8Rng::seed_from_u64(CONTAINMENT_SEED);
-        let contact = check_contact_batch(
-            &batch.object,
-            &contact_configs,
-            &batch.operations,
-            &self.limits,
-            &batch.options,
-            strategy,
-            &mut rng,
-        )
+        let contact = by_operation_chunks(&batch.operations, threads, |operations| {
+            let mut rng = rand_chacha::ChaCha8Rng::seed_from_u64(CONTAINMENT_SEED);
+            check_contact_batch(
+                &batch.object,
+                &contact_configs,
+                operations,
+                &self.limits,
+                &batch.options,
+                strategy,
+                &mut rng,
+            )
+        })
         .map_err(stability)?;
         let rows = request.configurations.len();
         Ok(merge(
@@ -154,6 +159,55 @@ impl StabilityService {
             ],
         ))
     }
+}
+
+/// Runs `check` on `threads` consecutive chunks of the operations at once and joins the matrices
+/// column-wise (the verdict of an entry does not depend on the other operations).
+fn by_operation_chunks<E: Send>(
+    operations: &[ModelledOperation],
+    threads: usize,
+    check: impl Fn(&[ModelledOperation]) -> Result<StabilityMatrix, E> + Sync,
+) -> Result<StabilityMatrix, E> {
+    let per_chunk = operations.len().div_ceil(threads.max(1)).max(1);
+    let parts: Vec<Result<StabilityMatrix, E>> = std::thread::scope(|scope| {
+        let handles: Vec<_> = operations
+            .chunks(per_chunk)
+            .map(|chunk| scope.spawn(|| check(chunk)))
+            .collect();
+        handles
+            .into_iter()
+            .map(|h| h.join().expect("a stability worker panicked"))
+            .collect()
+    });
+    let parts = parts.into_iter().collect::<Result<Vec<_>, E>>()?;
+    Ok(join_columns(&parts))
+}
+
+/// The matrices of consecutive operation chunks (same rows) as one.
+fn join_columns(parts: &[StabilityMatrix]) -> StabilityMatrix {
+    let rows = parts.first().map_or(0, |p| p.configurations);
+    let columns: usize = parts.iter().map(|p| p.operations).sum();
+    let mut joined = StabilityMatrix {
+        configurations: rows,
+        operations: columns,
+        ..StabilityMatrix::default()
+    };
+    for r in 0..rows {
+        for part in parts {
+            let row = r * part.operations..(r + 1) * part.operations;
+            joined.stable.extend_from_slice(&part.stable[row.clone()]);
+            joined.margin.extend_from_slice(&part.margin[row.clone()]);
+            joined
+                .failing_primitive
+                .extend_from_slice(&part.failing_primitive[row]);
+        }
+    }
+    for part in parts {
+        joined.problems_solved += part.problems_solved;
+        joined.activated += part.activated;
+        joined.blocked += part.blocked;
+    }
+    joined
 }
 
 fn rows_of<T>(configs: &[(usize, T)]) -> Vec<usize> {
@@ -235,4 +289,59 @@ fn merge(rows: usize, operations: usize, parts: [(Vec<usize>, &StabilityMatrix);
         response.blocked += matrix.blocked as u32;
     }
     response
+}
+
+#[cfg(test)]
+mod tests {
+    use fhrc_core::task::{ForcefulOperation, ModelledOperation, OperationModel, OperationType};
+    use nalgebra::Isometry3;
+
+    use super::*;
+
+    fn operations(n: usize) -> Vec<ModelledOperation> {
+        (0..n)
+            .map(|index| ModelledOperation {
+                index,
+                operation: ForcefulOperation::new(
+                    OperationType::Drilling,
+                    "d",
+                    Isometry3::identity(),
+                ),
+                model: OperationModel::new(10.0, 1.0, 1.0),
+                primitives_tool: Vec::new(),
+                primitives_object: Vec::new(),
+            })
+            .collect()
+    }
+
+    /// A fake batch of 3 rows: entry (r, o) stable when r + index is even.
+    fn fake(chunk: &[ModelledOperation]) -> Result<StabilityMatrix, ()> {
+        let mut m = StabilityMatrix {
+            configurations: 3,
+            operations: chunk.len(),
+            problems_solved: 1,
+            ..StabilityMatrix::default()
+        };
+        for r in 0..3 {
+            for op in chunk {
+                m.stable.push((r + op.index) % 2 == 0);
+                m.margin.push(Some(op.index as f64));
+                m.failing_primitive.push(None);
+            }
+        }
+        Ok(m)
+    }
+
+    #[test]
+    fn operation_chunks_join_into_the_single_thread_matrix() {
+        let ops = operations(7);
+        let one = by_operation_chunks(&ops, 1, fake).unwrap();
+        for threads in [2, 3, 7, 20] {
+            let many = by_operation_chunks(&ops, threads, fake).unwrap();
+            assert_eq!(many.stable, one.stable, "{threads} threads");
+            assert_eq!(many.margin, one.margin);
+            assert_eq!(many.operations, 7);
+            assert_eq!(many.problems_solved, threads.min(7));
+        }
+    }
 }

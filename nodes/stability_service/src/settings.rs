@@ -16,6 +16,9 @@ pub struct Settings {
     pub max_entries: usize,
     /// Grip wrench limits in the gripper frame (thesis 5.3: Baxter's grippers on foam boards).
     pub grip_limits: GripLimitsSetting,
+    /// Worker threads of one request, each taking a share of the operations (default: the
+    /// machine's cores).
+    pub threads: usize,
 }
 
 /// Grip limits as they appear in YAML.
@@ -35,6 +38,7 @@ impl Default for Settings {
             max_configurations: 20_000,
             max_operations: 2_000,
             max_entries: 4_096,
+            threads: std::thread::available_parallelism().map_or(1, usize::from),
             grip_limits: GripLimitsSetting {
                 upper: std::array::from_fn(|i| thesis.upper[i]),
                 lower: std::array::from_fn(|i| thesis.lower[i]),

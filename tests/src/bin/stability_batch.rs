@@ -1,19 +1,25 @@
-//! Experiment: the batch of thesis 6.4 through `/fhrc/check_stability` — 1172 contact
-//! configurations x the 28 operations of the stool task x 4 primitive forces — with containment
-//! off (Algorithm 3) and on (Algorithm 4) in the same run: identical matrices, both times and the
-//! ratio. The batch goes in chunks of at most 4096 entries (the service's reply limit). Run inside the isolated namespace after a release build:
+//! Experiment: the batch of thesis 6.4 through `/fhrc/check_stability` — 1172 chapter-6 candidate
+//! configurations on the L-shaped structure (`fhrc_core::graph::contact_candidates`, seed 1) x the
+//! 28 operations of the stool task x 4 primitive forces — with containment off (Algorithm 3) and on
+//! (Algorithm 4) in the same run: identical matrices, both times and the ratio. The batch goes in chunks of at most 4096 entries (the service's reply limit). Run inside the isolated namespace after a release build:
 //! `launch_scripts/isolated target/release/stability_batch [configurations]`
 use std::time::{Duration, Instant};
 
+use fhrc_core::graph::contact_candidates::{ContactCandidateSettings, contact_candidates};
+use fhrc_core::robot::RobotModel;
+use fhrc_core::robot::collision::Environment;
 use fhrc_core::task::{OperationLibrary, TaskPattern, model_task};
+use fhrc_msgs::msg::Configuration;
 use fhrc_msgs::srv::{CheckStabilityRequest as Request, CheckStabilityResponse as Response};
+use fhrc_ros::convert::{BaxterArms, candidate_to_msg};
 use fhrc_ros::convert::{modelled_operation_to_msg, object_to_msg};
 use fhrc_ros::service::{CallOptions, create_client};
 use fhrc_ros::stability_client::{DEFAULT_MAX_ENTRIES, check_stability_batched};
 use fhrc_ros::{RosNode, names};
-use fhrc_system_tests::contact_sets::contact_configurations;
 use fhrc_system_tests::ros::node_args;
+use fhrc_system_tests::workspace_root;
 use fhrc_system_tests::{NodeProcess, fresh_domain, require_isolation};
+use rand::SeedableRng;
 
 /// The stool task (28 operations) on the thesis' foam board, as a request without configurations.
 pub fn stool_request() -> Request {
@@ -31,6 +37,28 @@ pub fn stool_request() -> Request {
             .collect(),
         ..Default::default()
     }
+}
+
+/// `count` chapter-6 candidates of the thesis board on `config/environments/l_shape.yaml`.
+fn l_shape_candidates(count: usize) -> Vec<Configuration> {
+    let path = workspace_root().join("config/environments/l_shape.yaml");
+    let environment = Environment::from_yaml_str(&std::fs::read_to_string(path).unwrap()).unwrap();
+    let object = TaskPattern::from_name("stool_fabrication")
+        .unwrap()
+        .generate(0)
+        .unwrap()
+        .object;
+    let settings = ContactCandidateSettings {
+        count,
+        ..ContactCandidateSettings::default()
+    };
+    let mut rng = rand_chacha::ChaCha8Rng::seed_from_u64(1);
+    let candidates = contact_candidates(&environment, &object, &settings, &mut rng).unwrap();
+    let arms = BaxterArms::new(&RobotModel::baxter().unwrap()).unwrap();
+    candidates
+        .iter()
+        .map(|c| candidate_to_msg(c, &arms))
+        .collect()
 }
 
 #[tokio::main]
@@ -58,7 +86,7 @@ async fn main() {
         ..CallOptions::default()
     };
     let request = Request {
-        configurations: contact_configurations(count),
+        configurations: l_shape_candidates(count),
         ..stool_request()
     };
     let mut rows = Vec::new();
@@ -90,7 +118,7 @@ async fn main() {
 fn print_table(configurations: usize, operations: usize, rows: &[(bool, f64, Response)]) {
     let stable = rows[0].2.stable.iter().filter(|s| **s).count();
     println!(
-        "\n{configurations} contact configurations x {operations} operations (stool task), conic model nF = 4, exact cones"
+        "\n{configurations} chapter-6 candidates on l_shape x {operations} operations (stool task), conic model nF = 4, exact cones"
     );
     println!("stable entries: {stable} of {}", rows[0].2.stable.len());
     println!(

@@ -100,7 +100,7 @@ pub struct Settings {
     pub tasks_per_family: usize,
     /// The families, one row each (default [`FAMILIES`]; any random task pattern name).
     pub families: Vec<String>,
-    /// The grasp candidates sampled per task (default 300; the board and its pose, IK, attempts).
+    /// The grasp candidates sampled per task (default 4000 with the board turned to pi/2 and 0 about base z; the board and its pose, IK, attempts).
     pub candidates: GraspCandidateSettings,
     /// Cap on the random planner's draws for one operation (default 100 000).
     pub random_max_samples: usize,
@@ -118,7 +118,11 @@ impl Default for Settings {
             seed: 1,
             tasks_per_family: 100,
             families: FAMILIES.iter().map(|f| (*f).to_owned()).collect(),
-            candidates: GraspCandidateSettings::default(),
+            candidates: GraspCandidateSettings {
+                count: 4000,
+                object_yaws: vec![std::f64::consts::FRAC_PI_2, 0.0],
+                ..GraspCandidateSettings::default()
+            },
             random_max_samples: 100_000,
             limits: GripLimits::thesis(),
             options: CheckOptions::default(),
