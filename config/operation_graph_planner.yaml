@@ -6,7 +6,7 @@ max_searches: 50                  # Algorithms 1 and 2: graph searches after fai
 timeout: 120.0                    # s, default time limit of a request
 discovery_timeout: 5.0            # s, wait for a service the planner calls
 grasp_candidates:                 # chapter 5: grasps on the board's edges, board held in the air
-  count: 300                      # default sample_count
+  count: 1000                     # default sample_count
   attempts_per_candidate: 40
   sampling:
     object_position: [0.55, 0.0, 0.15]   # the board's task pose in base, m
