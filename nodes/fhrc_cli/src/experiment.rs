@@ -195,11 +195,13 @@ fn config_changes(args: &ConfigChangesArgs) -> Result<ExitCode, String> {
 
 fn containment(args: &ContainmentArgs) -> Result<ExitCode, String> {
     let settings = containment_timing::Settings {
-        seed: args.seed,
-        sizes: args.sizes.clone(),
-        tasks: args.tasks.clone(),
+        sets: config_changes::Settings {
+            seed: args.seed,
+            sizes: args.sizes.clone(),
+            tasks: args.tasks.clone(),
+            ..config_changes::Settings::default()
+        },
         repeats: args.repeats,
-        ..containment_timing::Settings::default()
     };
     let rows = containment_timing::run(&settings).map_err(|e| e.to_string())?;
     print_rows(args.json, &rows, || containment_timing::format_table(&rows))?;

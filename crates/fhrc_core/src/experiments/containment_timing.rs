@@ -15,15 +15,12 @@ use std::time::Instant;
 use serde::{Deserialize, Serialize};
 
 use super::config_changes::{
-    Chapter6Task, SET_SIZES, candidate_set, contact_table, set_seed, validate_tasks_and_sizes,
+    Chapter6Task, Settings as SetSettings, candidate_set, contact_table, set_seed,
 };
 use super::error::ExperimentError;
-use crate::graph::contact_candidates::ContactCandidateSettings;
 use crate::graph::{ArmChains, ContactKeys, GraphError, LinkWeight, OperationGraph};
 use crate::robot::RobotModel;
-use crate::stability::{
-    CheckOptions, ContainmentGraph, ContainmentTolerance, FindStrategy, GripLimits,
-};
+use crate::stability::{ContainmentGraph, FindStrategy};
 
 /// Table 6.2: `(Plan-N, Plan-Cont)` operation-graph build time, s, for task `number` and `|Qs|`.
 pub fn thesis_operation_graph_s(number: usize, size: usize) -> Option<(f64, f64)> {
@@ -55,57 +52,37 @@ pub fn thesis_containment_graph_s(number: usize, size: usize) -> Option<f64> {
     Some(row[k])
 }
 
-/// Settings of [`run`]. Serde type with defaults; unknown keys are errors.
+/// Settings of [`run`]: the sets and checks of table 6.1 and the repeats. Serde type with
+/// defaults; unknown keys are errors.
 #[derive(Debug, Clone, PartialEq, Serialize, Deserialize)]
 #[serde(default, deny_unknown_fields)]
 pub struct Settings {
-    /// Seed of every random choice (default 1; the same sets as table 6.1 with the same seed).
-    pub seed: u64,
-    /// The set sizes `|Qs|` (default 144, 560, 1172).
-    pub sizes: Vec<usize>,
-    /// The tasks, by number (default 1-4).
-    pub tasks: Vec<usize>,
+    /// The tasks, set sizes, seed, candidate sampling and checks (the same sets as table 6.1 with
+    /// the same seed).
+    pub sets: SetSettings,
     /// Timed runs averaged per task and size (default 1; the thesis: 50).
     pub repeats: usize,
-    /// The candidate sampling (its `count` is replaced by each size).
-    pub candidates: ContactCandidateSettings,
-    /// The grip wrench limits (default: the thesis' Baxter limits).
-    pub limits: GripLimits,
-    /// Check options (default: the conic model).
-    pub options: CheckOptions,
-    /// Containment tolerance (default).
-    pub tolerance: ContainmentTolerance,
 }
 
 impl Default for Settings {
     fn default() -> Self {
         Self {
-            seed: 1,
-            sizes: SET_SIZES.to_vec(),
-            tasks: vec![1, 2, 3, 4],
+            sets: SetSettings::default(),
             repeats: 1,
-            candidates: ContactCandidateSettings::default(),
-            limits: GripLimits::thesis(),
-            options: CheckOptions::default(),
-            tolerance: ContainmentTolerance::default(),
         }
     }
 }
 
 impl Settings {
-    /// Checks the tasks and sizes, the repeats (1..=1000), the candidate settings, the grip limits
-    /// and the check options.
+    /// Checks the sets ([`SetSettings::validate`]) and the repeats (1..=1000).
     pub fn validate(&self) -> Result<(), ExperimentError> {
-        validate_tasks_and_sizes(&self.tasks, &self.sizes)?;
+        self.sets.validate()?;
         if !(1..=1000).contains(&self.repeats) {
             return Err(ExperimentError::bad_setting(
                 "repeats",
                 "must be in 1..=1000",
             ));
         }
-        self.candidates.validate()?;
-        self.limits.validate()?;
-        self.options.validate()?;
         Ok(())
     }
 }
@@ -159,19 +136,24 @@ pub fn run(settings: &Settings) -> Result<Vec<Row>, GraphError> {
     settings.validate()?;
     let chains = ArmChains::new(&RobotModel::baxter().map_err(ExperimentError::from)?)?;
     let mut rows = Vec::new();
-    for &number in &settings.tasks {
+    for &number in &settings.sets.tasks {
         let prepared = Chapter6Task::by_number(number, "tasks")?.prepare()?;
-        for &size in &settings.sizes {
-            let candidates = candidate_set(&prepared, size, settings.seed, &settings.candidates)?;
-            let seed = set_seed(settings.seed, number, size);
+        for &size in &settings.sets.sizes {
+            let candidates = candidate_set(
+                &prepared,
+                size,
+                settings.sets.seed,
+                &settings.sets.candidates,
+            )?;
+            let seed = set_seed(settings.sets.seed, number, size);
             let table = |strategy| {
                 let start = Instant::now();
                 let (table, counts) = contact_table(
                     &prepared,
                     &candidates,
                     &chains,
-                    &settings.limits,
-                    &settings.options,
+                    &settings.sets.limits,
+                    &settings.sets.options,
                     strategy,
                     seed,
                 )?;
@@ -202,7 +184,7 @@ pub fn run(settings: &Settings) -> Result<Vec<Row>, GraphError> {
             for _ in 0..settings.repeats {
                 let (naive, naive_counts, naive_s) = table(FindStrategy::Naive)?;
                 let (cont, cont_counts, cont_s) =
-                    table(FindStrategy::Containment(settings.tolerance))?;
+                    table(FindStrategy::Containment(settings.sets.tolerance))?;
                 row.identical_tables &= naive == cont;
                 row.naive_table_s += naive_s;
                 row.containment_table_s += cont_s;
@@ -210,7 +192,7 @@ pub fn run(settings: &Settings) -> Result<Vec<Row>, GraphError> {
                 row.containment_problems = cont_counts.problems_solved;
                 row.inferred = [cont_counts.activated, cont_counts.blocked];
                 let start = Instant::now();
-                let graph = ContainmentGraph::build(&configs, &settings.tolerance);
+                let graph = ContainmentGraph::build(&configs, &settings.sets.tolerance);
                 row.containment_graph_s += start.elapsed().as_secs_f64();
                 row.containment_links = graph.edge_count();
                 let start = Instant::now();
@@ -301,8 +283,11 @@ mod tests {
 
     fn small_settings() -> Settings {
         Settings {
-            sizes: vec![60],
-            tasks: vec![2, 4],
+            sets: SetSettings {
+                sizes: vec![60],
+                tasks: vec![2, 4],
+                ..SetSettings::default()
+            },
             ..Settings::default()
         }
     }
