@@ -323,7 +323,7 @@ async fn bad_plan_requests_get_clear_errors_and_the_planner_keeps_serving() {
         );
     }
     let request = Request {
-        sample_count: 100,
+        sample_count: 1000,
         seed: 1,
         ..inline(task("random_puncturing", 1, "fine"))
     };
