@@ -158,6 +158,26 @@ fn assert_counts(plan: &ManipulationPlan) {
     );
 }
 
+/// A plan reply: no error, every operation covered in order, each configuration re-checked stable,
+/// and its counts the sums of its transitions'.
+fn assert_valid_plan(
+    reply: &Response,
+    suite: &Suite,
+    object: &ObjectDescription,
+    operations: &[ModelledOperation],
+) {
+    assert_eq!(
+        reply.error_code,
+        Response::ERROR_NONE,
+        "{}\n{}",
+        reply.message,
+        suite.output()
+    );
+    assert_covers_in_order(&reply.plan, operations.len());
+    assert_stable(&reply.plan, object, operations);
+    assert_counts(&reply.plan);
+}
+
 #[tokio::test(flavor = "multi_thread")]
 async fn a_published_task_gets_a_stable_min_regrasp_plan_no_worse_than_the_baselines() {
     let suite = Suite::start();
@@ -184,16 +204,7 @@ async fn a_published_task_gets_a_stable_min_regrasp_plan_no_worse_than_the_basel
             ..Default::default()
         };
         let reply = planner.plan(request).await;
-        assert_eq!(
-            reply.error_code,
-            Response::ERROR_NONE,
-            "{}\n{}",
-            reply.message,
-            suite.output()
-        );
-        assert_covers_in_order(&reply.plan, modelled.operations.len());
-        assert_stable(&reply.plan, &core_task.object, &modelled.operations);
-        assert_counts(&reply.plan);
+        assert_valid_plan(&reply, &suite, &core_task.object, &modelled.operations);
         assert_eq!(reply.plan.task_id, "punctures");
         regrasps.push(reply.plan.regrasp_count);
     }
@@ -221,16 +232,7 @@ async fn an_inline_circular_cut_is_planned_with_environment_contacts() {
         ..Default::default()
     };
     let reply = planner.plan(request).await;
-    assert_eq!(
-        reply.error_code,
-        Response::ERROR_NONE,
-        "{}\n{}",
-        reply.message,
-        suite.output()
-    );
-    assert_covers_in_order(&reply.plan, modelled.operations.len());
-    assert_stable(&reply.plan, &core_task.object, &modelled.operations);
-    assert_counts(&reply.plan);
+    assert_valid_plan(&reply, &suite, &core_task.object, &modelled.operations);
     assert!(
         reply
             .plan
