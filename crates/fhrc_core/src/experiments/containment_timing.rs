@@ -106,8 +106,9 @@ pub struct Row {
     pub naive_problems: usize,
     /// Problems (QPs) Plan-Cont solved.
     pub containment_problems: usize,
-    /// Entries Plan-Cont inferred stable (activated) and unstable (blocked).
-    pub inferred: [usize; 2],
+    /// Entries Plan-Cont inferred stable by containment (activated), unstable (blocked), and stable
+    /// between two operations the candidate holds (interpolated).
+    pub inferred: [usize; 3],
     /// Whether both tables are the same (they must be).
     pub identical_tables: bool,
     /// Containment graph build alone (table 6.3), s.
@@ -172,7 +173,7 @@ pub fn run(settings: &Settings) -> Result<Vec<Row>, GraphError> {
                 speed_up: 0.0,
                 naive_problems: 0,
                 containment_problems: 0,
-                inferred: [0, 0],
+                inferred: [0, 0, 0],
                 identical_tables: true,
                 containment_graph_s: 0.0,
                 containment_links: 0,
@@ -190,7 +191,11 @@ pub fn run(settings: &Settings) -> Result<Vec<Row>, GraphError> {
                 row.containment_table_s += cont_s;
                 row.naive_problems = naive_counts.problems_solved;
                 row.containment_problems = cont_counts.problems_solved;
-                row.inferred = [cont_counts.activated, cont_counts.blocked];
+                row.inferred = [
+                    cont_counts.activated,
+                    cont_counts.blocked,
+                    cont_counts.interpolated,
+                ];
                 let start = Instant::now();
                 let graph = ContainmentGraph::build(&configs, &settings.sets.tolerance);
                 row.containment_graph_s += start.elapsed().as_secs_f64();
@@ -230,7 +235,7 @@ fn shortest_changes(
 /// The rows as markdown tables beside the thesis' (tables 6.2 and 6.3).
 pub fn format_table(rows: &[Row]) -> String {
     let mut table = String::from(
-        "| task | Qs | Plan-N table, s | Plan-Cont table, s | N / Cont | QPs N | QPs Cont | inferred stable / unstable | same table | thesis Plan-N, s | thesis Plan-Cont, s | thesis N / Cont |\n\
+        "| task | Qs | Plan-N table, s | Plan-Cont table, s | N / Cont | QPs N | QPs Cont | inferred stable / unstable / interpolated | same table | thesis Plan-N, s | thesis Plan-Cont, s | thesis N / Cont |\n\
          |---:|---:|---:|---:|---:|---:|---:|---:|---|---:|---:|---:|\n",
     );
     for r in rows {
@@ -246,7 +251,7 @@ pub fn format_table(rows: &[Row]) -> String {
         );
         let _ = writeln!(
             table,
-            "| {} | {} | {:.3} | {:.3} | {:.1} | {} | {} | {} / {} | {} | {tn} | {tc} | {tr} |",
+            "| {} | {} | {:.3} | {:.3} | {:.1} | {} | {} | {} / {} / {} | {} | {tn} | {tc} | {tr} |",
             r.task,
             r.set_size,
             r.naive_table_s,
@@ -256,6 +261,7 @@ pub fn format_table(rows: &[Row]) -> String {
             r.containment_problems,
             r.inferred[0],
             r.inferred[1],
+            r.inferred[2],
             if r.identical_tables { "yes" } else { "NO" },
         );
     }
@@ -314,7 +320,7 @@ mod tests {
             speed_up: 2.0,
             naive_problems: 10,
             containment_problems: 5,
-            inferred: [1, 2],
+            inferred: [1, 2, 3],
             identical_tables: true,
             containment_graph_s: 0.01,
             containment_links: 3,

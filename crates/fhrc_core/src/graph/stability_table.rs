@@ -22,6 +22,8 @@ pub struct TableCounts {
     pub activated: usize,
     /// Entries inferred unstable by containment.
     pub blocked: usize,
+    /// Entries inferred stable because the operation lies between two the candidate holds.
+    pub interpolated: usize,
 }
 
 /// The checks a table is built with.
@@ -76,6 +78,7 @@ pub fn stability_table(
         counts.problems_solved += matrix.problems_solved;
         counts.activated += matrix.activated;
         counts.blocked += matrix.blocked;
+        counts.interpolated += matrix.interpolated;
     }
     Ok((StableTable::new(candidates.len(), n, stable)?, counts))
 }

@@ -16,6 +16,7 @@ use super::find_stable::{
     find_stable_configs_naive,
 };
 use super::grasp_lp::PreparedGrasp;
+use super::interpolation::{InterpolationOrder, interpolation_order};
 use super::options::{CheckOptions, GripLimits};
 use super::verdict::Verdict;
 use crate::task::{ModelledOperation, ObjectDescription};
@@ -40,6 +41,9 @@ pub struct StabilityMatrix {
     pub activated: usize,
     /// Entries found unstable by containment (Algorithm 4, Property 2) without solving.
     pub blocked: usize,
+    /// Entries found stable without solving because the operation's wrenches lie between those of
+    /// two operations the configuration is stable against ([`interpolation_order`]).
+    pub interpolated: usize,
 }
 
 impl StabilityMatrix {
@@ -124,7 +128,10 @@ pub enum FindStrategy {
     Naive,
     /// Algorithm 4 with the guided pick order ([`find_stable_configs_guided`](super::find_stable_configs_guided)),
     /// each operation's prior being the previous operation's verdicts: infer verdicts through the
-    /// containment graph built with this tolerance. Deterministic (the RNG is not used).
+    /// containment graph built with this tolerance; operations are taken in
+    /// [`interpolation_order`](super::interpolation_order), and a configuration stable against the
+    /// two operations that bracket one is stable against it without solving. Deterministic (the RNG
+    /// is not used).
     Containment(ContainmentTolerance),
     /// Algorithm 4 as in the thesis: configurations picked uniformly at random with the RNG.
     ContainmentRandom(ContainmentTolerance),
@@ -161,11 +168,27 @@ pub fn check_contact_batch(
         }
     };
     let guided = matches!(strategy, FindStrategy::Containment(_));
+    let order = match strategy {
+        FindStrategy::Containment(_) => interpolation_order(&wrenches),
+        _ => InterpolationOrder {
+            order: (0..operations.len()).collect(),
+            brackets: vec![None; operations.len()],
+        },
+    };
     let mut prior: Option<Vec<bool>> = None;
     let mut matrix = StabilityMatrix::new(configs.len(), operations.len());
     let n_ops = operations.len();
-    for (o, w) in wrenches.iter().enumerate() {
+    for &o in &order.order {
+        let w = &wrenches[o];
+        let bracket = order.brackets[o];
         let mut check = |c: usize| -> Result<bool, StabilityError> {
+            if let Some((a, b)) = bracket
+                && matrix.stable[c * n_ops + a]
+                && matrix.stable[c * n_ops + b]
+            {
+                matrix.interpolated += 1;
+                return Ok(true);
+            }
             let outcome = prepared[c].conic_outcome(w)?;
             matrix.record(c * n_ops + o, &outcome, false);
             Ok(outcome.verdict.is_stable())

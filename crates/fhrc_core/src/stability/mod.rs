@@ -26,6 +26,7 @@ mod external_wrench;
 mod find_stable;
 mod from_arm;
 mod grasp_lp;
+mod interpolation;
 mod minimax_lp;
 mod options;
 mod verdict;
@@ -46,5 +47,6 @@ pub use find_stable::{
     find_stable_configs_naive,
 };
 pub use grasp_lp::{PreparedGrasp, QUANTITIES, WrenchMargin};
+pub use interpolation::{InterpolationOrder, interpolation_order};
 pub use options::{CheckOptions, DEFAULT_PYRAMID_SIDES, FrictionModel, GripLimits};
 pub use verdict::{Bound, MARGIN_TOLERANCE, UnstableReason, Verdict};
