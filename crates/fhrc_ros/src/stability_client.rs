@@ -28,6 +28,15 @@ pub async fn check_stability_batched(
             configurations: configurations.to_vec(),
             ..request.clone()
         };
+        // The match grace is needed once: later chunks go to the same, matched server.
+        let options = if k == 0 {
+            options
+        } else {
+            CallOptions {
+                grace: std::time::Duration::ZERO,
+                ..options
+            }
+        };
         let reply = call(node, client, chunk, options).await?;
         if reply.error_code != Response::ERROR_NONE {
             let first = k * per_chunk;
