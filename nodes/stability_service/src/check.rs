@@ -136,12 +136,12 @@ impl StabilityService {
         } else {
             FindStrategy::Naive
         };
-        let contact = by_operation_chunks(&batch.operations, threads, |operations| {
+        let contact = by_configuration_chunks(&contact_configs, threads, |configs| {
             let mut rng = rand_chacha::ChaCha8Rng::seed_from_u64(CONTAINMENT_SEED);
             check_contact_batch(
                 &batch.object,
-                &contact_configs,
-                operations,
+                configs,
+                &batch.operations,
                 &self.limits,
                 &batch.options,
                 strategy,
@@ -183,6 +183,47 @@ fn by_operation_chunks<E: Send>(
     Ok(join_columns(&parts))
 }
 
+/// Runs `check` on `threads` consecutive chunks of the contact configurations at once and stacks
+/// the matrices. Configurations are not split across operations, so each chunk keeps the whole
+/// task's inference across operations; containment links between chunks are lost, but candidates
+/// of one placement are consecutive and stay together except at a chunk boundary.
+fn by_configuration_chunks<E: Send>(
+    configs: &[ContactConfiguration],
+    threads: usize,
+    check: impl Fn(&[ContactConfiguration]) -> Result<StabilityMatrix, E> + Sync,
+) -> Result<StabilityMatrix, E> {
+    let per_chunk = configs.len().div_ceil(threads.max(1)).max(1);
+    let parts: Vec<Result<StabilityMatrix, E>> = std::thread::scope(|scope| {
+        let handles: Vec<_> = configs
+            .chunks(per_chunk)
+            .map(|chunk| scope.spawn(|| check(chunk)))
+            .collect();
+        handles
+            .into_iter()
+            .map(|h| h.join().expect("a stability worker panicked"))
+            .collect()
+    });
+    let parts = parts.into_iter().collect::<Result<Vec<_>, E>>()?;
+    Ok(stack_rows(parts))
+}
+
+/// The matrices of consecutive configuration chunks (same operations) as one.
+fn stack_rows(parts: Vec<StabilityMatrix>) -> StabilityMatrix {
+    let mut joined = StabilityMatrix::default();
+    for part in parts {
+        joined.operations = part.operations;
+        joined.configurations += part.configurations;
+        joined.stable.extend(part.stable);
+        joined.margin.extend(part.margin);
+        joined.failing_primitive.extend(part.failing_primitive);
+        joined.problems_solved += part.problems_solved;
+        joined.activated += part.activated;
+        joined.blocked += part.blocked;
+        joined.interpolated += part.interpolated;
+    }
+    joined
+}
+
 /// The matrices of consecutive operation chunks (same rows) as one.
 fn join_columns(parts: &[StabilityMatrix]) -> StabilityMatrix {
     let rows = parts.first().map_or(0, |p| p.configurations);
@@ -206,6 +247,7 @@ fn join_columns(parts: &[StabilityMatrix]) -> StabilityMatrix {
         joined.problems_solved += part.problems_solved;
         joined.activated += part.activated;
         joined.blocked += part.blocked;
+        joined.interpolated += part.interpolated;
     }
     joined
 }
@@ -330,6 +372,39 @@ mod tests {
             }
         }
         Ok(m)
+    }
+
+    #[test]
+    fn configuration_chunks_stack_into_the_single_thread_matrix() {
+        let configs: Vec<ContactConfiguration> = (0..7)
+            .map(|i| ContactConfiguration {
+                object_pose: Isometry3::translation(f64::from(i), 0.0, 0.0),
+                environment: vec![],
+                presses: vec![],
+                grasps: vec![],
+            })
+            .collect();
+        let rows = |chunk: &[ContactConfiguration]| -> Result<StabilityMatrix, ()> {
+            let mut m = StabilityMatrix {
+                configurations: chunk.len(),
+                operations: 2,
+                ..StabilityMatrix::default()
+            };
+            for c in chunk {
+                let x = c.object_pose.translation.x;
+                m.stable.extend([x < 3.0, x > 4.0]);
+                m.margin.extend([Some(x), None]);
+                m.failing_primitive.extend([None, Some(0)]);
+            }
+            Ok(m)
+        };
+        let one = by_configuration_chunks(&configs, 1, rows).unwrap();
+        for threads in [2, 3, 7, 20] {
+            let many = by_configuration_chunks(&configs, threads, rows).unwrap();
+            assert_eq!(many.stable, one.stable, "{threads} threads");
+            assert_eq!(many.margin, one.margin);
+            assert_eq!(many.configurations, 7);
+        }
     }
 
     #[test]

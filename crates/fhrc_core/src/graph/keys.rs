@@ -128,6 +128,21 @@ impl ContactKeys {
         }
     }
 
+    /// The contact classes that `weight` counts changes of (left, right; and the environment for
+    /// contact changes).
+    pub(crate) fn components(&self, weight: LinkWeight, i: usize) -> Vec<usize> {
+        let k = &self.keys[i];
+        match weight {
+            LinkWeight::GripperMoves => vec![k.left, k.right],
+            LinkWeight::ContactChanges => vec![k.left, k.right, k.environment],
+        }
+    }
+
+    /// The configuration class of `i` (equal: the same configuration).
+    pub(crate) fn configuration(&self, i: usize) -> usize {
+        self.keys[i].configuration
+    }
+
     /// Whether `a` and `b` are the same configuration (contacts, pose and joints).
     pub fn same_configuration(&self, a: usize, b: usize) -> bool {
         self.keys[a].configuration == self.keys[b].configuration

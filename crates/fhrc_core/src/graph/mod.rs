@@ -25,7 +25,7 @@ pub use grasp_candidates::{
     ArmChains, GraspCandidateSettings, candidate_from_sample, grasp_candidates,
 };
 pub use keys::{ContactKeys, LinkWeight};
-pub use operation_graph::{GraphNode, Link, OperationGraph};
+pub use operation_graph::{GraphNode, OperationGraph};
 pub use plan_picture::plan_picture;
 pub use planners::{
     PlannedSequence, PlannerKind, PlannerOutcome, TransitionLoopError, first_stable_plan,

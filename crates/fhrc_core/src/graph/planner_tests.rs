@@ -176,3 +176,78 @@ proptest! {
         }
     }
 }
+
+/// The cost Dijkstra minimises, recomputed: changes first, then configuration switches.
+fn path_cost(choices: &[usize], keys: &ContactKeys, weight: LinkWeight) -> u64 {
+    choices
+        .windows(2)
+        .map(|w| {
+            (u64::from(keys.changes(weight, w[0], w[1])) << 32)
+                + u64::from(!keys.same_configuration(w[0], w[1]))
+        })
+        .sum()
+}
+
+/// The minimal cost by dynamic programming over every pair of neighbouring candidates, with the
+/// transitions in `forbidden` left out.
+fn brute_force_cost(
+    t: &StableTable,
+    keys: &ContactKeys,
+    weight: LinkWeight,
+    forbidden: &[(usize, usize)],
+) -> Option<u64> {
+    let mut best: Vec<Option<u64>> = (0..t.candidates)
+        .map(|c| t.is_stable(c, 0).then_some(0))
+        .collect();
+    for o in 1..t.operations {
+        best = (0..t.candidates)
+            .map(|b| {
+                if !t.is_stable(b, o) {
+                    return None;
+                }
+                (0..t.candidates)
+                    .filter(|a| !forbidden.contains(&(*a, b)))
+                    .filter_map(|a| best[a].map(|d| d + path_cost(&[a, b], keys, weight)))
+                    .min()
+            })
+            .collect();
+    }
+    best.into_iter().flatten().min()
+}
+
+proptest! {
+    #![proptest_config(ProptestConfig::with_cases(150))]
+    /// The hub links give exactly the cost of linking every pair of neighbouring candidates, before
+    /// and after transitions are removed.
+    #[test]
+    fn hub_links_cost_exactly_the_pairwise_weights(
+        grasps in prop::collection::vec((0u8..3, 0u8..3), 2..8),
+        seed in any::<u64>(),
+        operations in 1usize..8,
+        removals in prop::collection::vec((0usize..8, 0usize..8), 0..4),
+    ) {
+        let cands = candidates(&grasps);
+        let keys = ContactKeys::new(&cands, None);
+        let mut rng = ChaCha8Rng::seed_from_u64(seed);
+        let stable = (0..cands.len() * operations)
+            .map(|_| rand::RngExt::random_bool(&mut rng, 0.6))
+            .collect();
+        let t = StableTable::new(cands.len(), operations, stable).unwrap();
+        prop_assume!(t.first_uncovered().is_none());
+        for weight in [LinkWeight::GripperMoves, LinkWeight::ContactChanges] {
+            let mut graph = OperationGraph::build(&t, &keys, weight, None).unwrap();
+            let mut forbidden = Vec::new();
+            for &(a, b) in &removals {
+                let (a, b) = (a % cands.len(), b % cands.len());
+                graph.remove_transition(Some(a), b, &keys);
+                forbidden.push((a, b));
+                let expected = brute_force_cost(&t, &keys, weight, &forbidden);
+                let found = graph.shortest_sequence(&keys).map(|s| path_cost(&s.choices(), &keys, weight));
+                prop_assert_eq!(found, expected);
+            }
+            let best = brute_force_cost(&t, &keys, weight, &forbidden);
+            let found = graph.shortest_sequence(&keys).map(|s| path_cost(&s.choices(), &keys, weight));
+            prop_assert_eq!(found, best);
+        }
+    }
+}

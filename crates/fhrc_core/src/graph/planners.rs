@@ -232,7 +232,7 @@ pub fn plan_with_transitions<T: Clone, E>(
                 searches: search,
             });
         };
-        graph.remove_transition((Some(from) != start).then_some(from), to);
+        graph.remove_transition((Some(from) != start).then_some(from), to, keys);
     }
     Err(TransitionLoopError::Graph(GraphError::NoTransition {
         removed: graph.removed_links(),
