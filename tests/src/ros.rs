@@ -34,12 +34,12 @@ impl TaskClient {
         let mut ros = RosNode::start(&node_args(domain), "system_test_client").expect("test node");
         let statuses = subscribe::<TaskStatus>(&mut ros.node, names::TASK_STATUS).unwrap();
         let publisher = advertise::<ForcefulTask>(&mut ros.node, names::TASK).unwrap();
-        tokio::time::timeout(Duration::from_secs(15), async {
+        tokio::time::timeout(Duration::from_secs(30), async {
             publisher.wait_for_subscription(&ros.node).await;
             statuses.wait_for_publisher(&ros.node).await;
         })
         .await
-        .expect("task_intake did not match within 15 s");
+        .expect("task_intake did not match within 30 s");
         tokio::time::sleep(Duration::from_millis(300)).await;
         Self {
             ros: Some(ros),

@@ -1,5 +1,6 @@
 //! System tests of operation_graph_planner: a task published on `/fhrc/task`, then `/fhrc/plan`
 //! called from another process, with the plan re-checked here by the core library.
+use std::sync::{Mutex, MutexGuard};
 use std::time::Duration;
 
 use fhrc_core::graph::ArmChains;
@@ -17,14 +18,22 @@ use fhrc_system_tests::ros::{TaskClient, node_args};
 use fhrc_system_tests::{NodeProcess, fresh_domain, require_isolation};
 use ros2_client::Client;
 
+/// One suite at a time: each test's planning keeps both cores busy, and a second suite starting
+/// beside it could miss DDS discovery deadlines.
+static ONE_AT_A_TIME: Mutex<()> = Mutex::new(());
+
 struct Suite {
     nodes: Vec<NodeProcess>,
     domain: u16,
+    _turn: MutexGuard<'static, ()>,
 }
 
 impl Suite {
     fn start() -> Self {
         require_isolation();
+        let turn = ONE_AT_A_TIME
+            .lock()
+            .unwrap_or_else(std::sync::PoisonError::into_inner);
         let domain = fresh_domain();
         let state = tempfile::tempdir().unwrap();
         let state_dir = state.keep();
@@ -38,7 +47,11 @@ impl Suite {
         .map(|n| NodeProcess::spawn(n, &[], domain, &env))
         .collect();
         nodes.iter().for_each(NodeProcess::wait_ready);
-        Self { nodes, domain }
+        Self {
+            nodes,
+            domain,
+            _turn: turn,
+        }
     }
 
     fn output(&self) -> String {
@@ -50,7 +63,8 @@ impl Suite {
     }
 
     fn stop(self) {
-        for node in self.nodes {
+        let Self { nodes, _turn, .. } = self;
+        for node in nodes {
             assert!(
                 node.stop(Duration::from_secs(10)).success(),
                 "a node did not stop cleanly"
