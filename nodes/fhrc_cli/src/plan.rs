@@ -90,6 +90,7 @@ pub struct PlanArgs {
 }
 
 /// The task the picture needs: its object and modelled operations.
+#[derive(Clone)]
 struct TaskView {
     object: ObjectDescription,
     operations: Vec<ModelledOperation>,
@@ -128,7 +129,7 @@ pub async fn run(args: &NodeArgs, plan: &PlanArgs) -> Result<ExitCode, String> {
     .map_err(|e| e.to_string())?;
     let reply = call(&ros.node, &client, request, options).await;
     let view = match (&inline, reply.as_ref().ok(), plan.svg.is_some()) {
-        (Some((_, view)), _, _) => Some(Ok(view.clone_view())),
+        (Some((_, view)), _, _) => Some(Ok(view.clone())),
         (None, Some(r), true) if r.error_code == Response::ERROR_NONE => {
             let id = plan.id.as_deref().unwrap_or_default();
             Some(published_task(&ros.node, &get_task, id).await)
@@ -140,15 +141,6 @@ pub async fn run(args: &NodeArgs, plan: &PlanArgs) -> Result<ExitCode, String> {
     let reply =
         reply.map_err(|e| format!("{}: {e}: is operation_graph_planner running?", names::PLAN))?;
     report(&reply, plan, view.transpose()?)
-}
-
-impl TaskView {
-    fn clone_view(&self) -> TaskView {
-        TaskView {
-            object: self.object.clone(),
-            operations: self.operations.clone(),
-        }
-    }
 }
 
 fn request_options(plan: &PlanArgs) -> Request {

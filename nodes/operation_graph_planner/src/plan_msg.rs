@@ -3,7 +3,7 @@ use fhrc_core::graph::{Candidate, ContactKeys, LinkWeight, StableSequence};
 use fhrc_core::stability::Side;
 use fhrc_core::task::ModelledOperation;
 use fhrc_msgs::builtin_interfaces::Duration;
-use fhrc_msgs::geometry_msgs::{Point, Vector3};
+use fhrc_msgs::geometry_msgs::Vector3;
 use fhrc_msgs::msg::{GripperEvent, ManipulationPlan, PlanStep, Transition};
 use fhrc_msgs::std_msgs::{ColorRGBA, Header};
 use fhrc_msgs::visualization_msgs::{Marker, MarkerArray};
@@ -251,6 +251,5 @@ pub fn plan_markers(
             });
         }
     }
-    let _ = Point::default();
     MarkerArray { markers }
 }

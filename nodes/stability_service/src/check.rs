@@ -168,19 +168,7 @@ fn by_operation_chunks<E: Send>(
     threads: usize,
     check: impl Fn(&[ModelledOperation]) -> Result<StabilityMatrix, E> + Sync,
 ) -> Result<StabilityMatrix, E> {
-    let per_chunk = operations.len().div_ceil(threads.max(1)).max(1);
-    let parts: Vec<Result<StabilityMatrix, E>> = std::thread::scope(|scope| {
-        let handles: Vec<_> = operations
-            .chunks(per_chunk)
-            .map(|chunk| scope.spawn(|| check(chunk)))
-            .collect();
-        handles
-            .into_iter()
-            .map(|h| h.join().expect("a stability worker panicked"))
-            .collect()
-    });
-    let parts = parts.into_iter().collect::<Result<Vec<_>, E>>()?;
-    Ok(join_columns(&parts))
+    Ok(join_columns(&in_parallel(operations, threads, check)?))
 }
 
 /// Runs `check` on `threads` consecutive chunks of the contact configurations at once and stacks
@@ -192,9 +180,18 @@ fn by_configuration_chunks<E: Send>(
     threads: usize,
     check: impl Fn(&[ContactConfiguration]) -> Result<StabilityMatrix, E> + Sync,
 ) -> Result<StabilityMatrix, E> {
-    let per_chunk = configs.len().div_ceil(threads.max(1)).max(1);
+    Ok(stack_rows(in_parallel(configs, threads, check)?))
+}
+
+/// `check` of `threads` consecutive chunks of `items`, one thread each, in chunk order.
+fn in_parallel<T: Sync, E: Send>(
+    items: &[T],
+    threads: usize,
+    check: impl Fn(&[T]) -> Result<StabilityMatrix, E> + Sync,
+) -> Result<Vec<StabilityMatrix>, E> {
+    let per_chunk = items.len().div_ceil(threads.max(1)).max(1);
     let parts: Vec<Result<StabilityMatrix, E>> = std::thread::scope(|scope| {
-        let handles: Vec<_> = configs
+        let handles: Vec<_> = items
             .chunks(per_chunk)
             .map(|chunk| scope.spawn(|| check(chunk)))
             .collect();
@@ -203,23 +200,27 @@ fn by_configuration_chunks<E: Send>(
             .map(|h| h.join().expect("a stability worker panicked"))
             .collect()
     });
-    let parts = parts.into_iter().collect::<Result<Vec<_>, E>>()?;
-    Ok(stack_rows(parts))
+    parts.into_iter().collect()
+}
+
+/// Adds `part`'s problem and inference counts to `joined`.
+fn add_counts(joined: &mut StabilityMatrix, part: &StabilityMatrix) {
+    joined.problems_solved += part.problems_solved;
+    joined.activated += part.activated;
+    joined.blocked += part.blocked;
+    joined.interpolated += part.interpolated;
 }
 
 /// The matrices of consecutive configuration chunks (same operations) as one.
 fn stack_rows(parts: Vec<StabilityMatrix>) -> StabilityMatrix {
     let mut joined = StabilityMatrix::default();
     for part in parts {
+        add_counts(&mut joined, &part);
         joined.operations = part.operations;
         joined.configurations += part.configurations;
         joined.stable.extend(part.stable);
         joined.margin.extend(part.margin);
         joined.failing_primitive.extend(part.failing_primitive);
-        joined.problems_solved += part.problems_solved;
-        joined.activated += part.activated;
-        joined.blocked += part.blocked;
-        joined.interpolated += part.interpolated;
     }
     joined
 }
@@ -244,10 +245,7 @@ fn join_columns(parts: &[StabilityMatrix]) -> StabilityMatrix {
         }
     }
     for part in parts {
-        joined.problems_solved += part.problems_solved;
-        joined.activated += part.activated;
-        joined.blocked += part.blocked;
-        joined.interpolated += part.interpolated;
+        add_counts(&mut joined, part);
     }
     joined
 }
