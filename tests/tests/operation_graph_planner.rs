@@ -165,11 +165,10 @@ fn assert_counts(plan: &ManipulationPlan) {
     let changes: u32 = plan.transitions.iter().map(|t| t.contact_changes).sum();
     assert_eq!(plan.regrasp_count, moves);
     assert_eq!(plan.configuration_changes, changes);
-    assert!(
-        plan.transitions
-            .iter()
-            .all(|t| t.gripper_moves > 0 || t.contact_changes > 0 || !t.from_start)
-    );
+    for (k, t) in plan.transitions.iter().enumerate() {
+        assert!(!t.from_start, "no start configuration was given");
+        assert_eq!((t.from_step, t.to_step), (k as u32, k as u32 + 1));
+    }
 }
 
 /// A plan reply: no error, every operation covered in order, each configuration re-checked stable,

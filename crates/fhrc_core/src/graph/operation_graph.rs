@@ -248,11 +248,6 @@ impl OperationGraph {
     pub fn start(&self) -> Option<usize> {
         self.start
     }
-
-    /// The weight the links count.
-    pub fn weight(&self) -> LinkWeight {
-        self.weight
-    }
 }
 
 /// The hub links between the columns `from` (operation `operation`) and `to`.
