@@ -3,8 +3,10 @@
 //! No ROS, no threads, no I/O beyond parsing configuration text handed in by the caller;
 //! every random procedure takes an explicit RNG or seed. Modules follow the thesis:
 //! [`task`] (chapter 3 and section 4.1: forceful operations, the conic model, task patterns),
-//! [`robot`] (section 3.2: the URDF robot model, kinematics, inverse kinematics, gravity, collision).
+//! [`robot`] (section 3.2: the URDF robot model, kinematics, inverse kinematics, gravity, collision),
+//! [`comfort`] (chapter 7: the person's muscular and peripersonal-space comfort, the comfort planners).
 
+pub mod comfort;
 pub mod experiments;
 pub mod graph;
 pub mod robot;

@@ -11,6 +11,7 @@
 
 mod board_grasps;
 mod collision_filter;
+pub mod comfort;
 pub mod config_changes;
 pub mod conic_vs_ideal;
 pub mod containment_timing;

@@ -1,0 +1,966 @@
+//! The comfort planners of thesis §7.1 and §7.4.2 (Eq. 7.1, 7.3; table 7.1): the object pose and
+//! robot configuration that keep the grasp stable under the operation while the person, choosing
+//! their most comfortable posture, is most comfortable.
+//!
+//! The thesis solved Eq. 7.1 with SLSQP. Its constraints here are not smooth (inverse kinematics
+//! succeeds or not, the grasp is stable or not, things collide or not), so this is a multi-start
+//! derivative-free search: a (1+1) evolution strategy with the 1/5 success rule, run from feasible
+//! starts. Because the person chooses their best posture (Eq. 7.3), the maximum over the robot's
+//! choices of the maximum over the person's is one joint maximum; the search moves the person
+//! (where they stand, their arm, the tool's turn in the hand) and derives the object pose from the
+//! tool pose, then the robot's joints by inverse kinematics of its fixed grasps. Cheap terms come
+//! first: a candidate that does not improve the comfort is dropped before its collision and
+//! stability checks.
+
+use nalgebra::{Isometry3, Point3, UnitQuaternion, Vector3, Vector6};
+use rand::{Rng, RngExt};
+use rand_distr::StandardNormal;
+use serde::{Deserialize, Serialize};
+
+use super::error::{ComfortError, require_finite};
+use super::human::{BodyPose, HUMAN_ARM_DOF};
+use super::muscular::{Muscular, ToolLoad, hand_wrench, muscular_comfort};
+use super::peripersonal::{minimum_distance, peripersonal_comfort};
+use super::scene::ComfortScene;
+use crate::robot::ARM_DOF;
+use crate::stability::{GraspConfiguration, GripperState, Side, Verdict, check_grasp};
+use crate::task::ModelledOperation;
+
+/// Arm postures ranked for the posture library of one request.
+const LIBRARY_SAMPLES: usize = 3000;
+
+/// The best of them kept.
+const LIBRARY_KEPT: usize = 300;
+
+/// Which planner of table 7.1.
+#[derive(Debug, Clone, Copy, PartialEq, Eq, Hash, Serialize, Deserialize)]
+#[serde(rename_all = "snake_case")]
+pub enum ComfortPlannerKind {
+    /// Eq. 7.1 with both terms (message code 0).
+    Comfort,
+    /// Muscular comfort only (`w_P = 0`, code 1).
+    Muscular,
+    /// Peripersonal-space comfort only (`w_M = 0`, code 2).
+    Peripersonal,
+    /// A random reachable object pose with the first stable robot configuration, then the person's
+    /// best posture (the baseline, code 3).
+    Random,
+}
+
+impl ComfortPlannerKind {
+    /// All planners in message-code order.
+    pub const ALL: [Self; 4] = [
+        Self::Comfort,
+        Self::Muscular,
+        Self::Peripersonal,
+        Self::Random,
+    ];
+
+    /// Snake-case name.
+    pub fn name(self) -> &'static str {
+        match self {
+            Self::Comfort => "comfort",
+            Self::Muscular => "muscular",
+            Self::Peripersonal => "peripersonal",
+            Self::Random => "random",
+        }
+    }
+
+    /// The planner of message code `code`.
+    pub fn from_code(code: u8) -> Option<Self> {
+        Self::ALL.get(usize::from(code)).copied()
+    }
+}
+
+/// The weights `w_M`, `w_P` of Eq. 7.2-7.3.
+///
+/// The thesis weighs both terms equally in its own units, where both span similar ranges (its
+/// figures 7.7-7.8: muscular 4-59, peripersonal 20-45). Here muscular comfort (dimensionless)
+/// spans about 1-12 over feasible postures and the peripersonal-space metric (metres) about
+/// 0.4-0.9, so the default `w_P = 10` per metre gives both terms the same say.
+#[derive(Debug, Clone, Copy, PartialEq, Serialize, Deserialize)]
+pub struct ComfortWeights {
+    /// Weight of the muscular comfort.
+    pub muscular: f64,
+    /// Weight of the peripersonal-space comfort, per metre.
+    pub peripersonal: f64,
+}
+
+impl Default for ComfortWeights {
+    fn default() -> Self {
+        Self {
+            muscular: 1.0,
+            peripersonal: 10.0,
+        }
+    }
+}
+
+impl ComfortWeights {
+    /// Non-negative finite weights, not both zero.
+    pub fn validate(&self) -> Result<(), ComfortError> {
+        let m = require_finite("muscular_weight", self.muscular)?;
+        let p = require_finite("peripersonal_weight", self.peripersonal)?;
+        if m < 0.0 || p < 0.0 || m + p == 0.0 {
+            return Err(ComfortError::invalid(
+                "weights",
+                "weights must be non-negative and not both zero",
+            ));
+        }
+        Ok(())
+    }
+
+    /// The weights a planner optimises with.
+    pub fn for_planner(self, kind: ComfortPlannerKind) -> Self {
+        match kind {
+            ComfortPlannerKind::Muscular => Self {
+                peripersonal: 0.0,
+                ..self
+            },
+            ComfortPlannerKind::Peripersonal => Self {
+                muscular: 0.0,
+                ..self
+            },
+            _ => self,
+        }
+    }
+}
+
+/// Search settings. Serde type with defaults; unknown keys are errors.
+#[derive(Debug, Clone, PartialEq, Serialize, Deserialize)]
+#[serde(default, deny_unknown_fields)]
+pub struct ComfortSettings {
+    /// Feasible starts searched from (multi-start, default 5).
+    pub starts: usize,
+    /// Evolution-strategy steps per start (default 200).
+    pub iterations: usize,
+    /// Candidates tried to find the starts (default 800).
+    pub attempts: usize,
+    /// Object poses the random planner draws at most (default 20 000): most random poses are out
+    /// of the other arm's reach or out of the person's.
+    pub random_attempts: usize,
+    /// Where random object poses are drawn, a box in `base` (m): Baxter's reach in front of it.
+    pub region_min: [f64; 3],
+    /// Upper corner of that box.
+    pub region_max: [f64; 3],
+    /// Tilt of random object poses from the request's start pose, rad (default pi/4).
+    pub max_tilt: f64,
+    /// Whether a candidate's comfort is compared before its collision and stability checks run
+    /// (default true). `false` checks every candidate fully: the baseline of the benchmark.
+    pub cheap_terms_first: bool,
+}
+
+impl Default for ComfortSettings {
+    fn default() -> Self {
+        Self {
+            starts: 5,
+            iterations: 200,
+            attempts: 800,
+            random_attempts: 20_000,
+            region_min: [0.45, -0.45, -0.15],
+            region_max: [0.95, 0.45, 0.45],
+            max_tilt: std::f64::consts::FRAC_PI_4,
+            cheap_terms_first: true,
+        }
+    }
+}
+
+impl ComfortSettings {
+    /// Positive counts (at most 10 000 each) and a finite, ordered region.
+    pub fn validate(&self) -> Result<(), ComfortError> {
+        for (field, value) in [
+            ("starts", self.starts),
+            ("iterations", self.iterations),
+            ("attempts", self.attempts),
+            ("random_attempts", self.random_attempts),
+        ] {
+            if value == 0 || value > 1_000_000 {
+                return Err(ComfortError::invalid(field, "must lie in 1..=1000000"));
+            }
+        }
+        let ordered = (0..3).all(|i| self.region_min[i] <= self.region_max[i]);
+        let finite = self
+            .region_min
+            .iter()
+            .chain(&self.region_max)
+            .all(|v| v.is_finite());
+        if !(ordered && finite) {
+            return Err(ComfortError::invalid(
+                "region",
+                "needs finite corners with region_min <= region_max",
+            ));
+        }
+        require_finite("max_tilt", self.max_tilt)?;
+        Ok(())
+    }
+}
+
+/// The robot's grasps, each gripper frame in the object frame (`None`: the arm is free).
+#[derive(Debug, Clone, Copy, PartialEq)]
+pub struct HeldGrasps {
+    /// Left gripper.
+    pub left: Option<Isometry3<f64>>,
+    /// Right gripper.
+    pub right: Option<Isometry3<f64>>,
+}
+
+impl HeldGrasps {
+    fn sides(&self) -> Vec<(Side, Isometry3<f64>)> {
+        [(Side::Left, self.left), (Side::Right, self.right)]
+            .into_iter()
+            .filter_map(|(side, grasp)| grasp.map(|g| (side, g)))
+            .collect()
+    }
+}
+
+/// A known configuration of the grasps: the object pose and the left and right arms' joints.
+pub type StartConfiguration = (Isometry3<f64>, [Option<[f64; ARM_DOF]>; 2]);
+
+/// One request: the operation, the robot's grasps, an optional known configuration to start
+/// from (object pose and joints), the weights and the planner.
+#[derive(Debug, Clone)]
+pub struct ComfortQuery<'a> {
+    /// The operation the person applies.
+    pub operation: &'a ModelledOperation,
+    /// Other operations the grasp must also stay stable for at the chosen pose (the rest of a
+    /// plan step applied in the same configuration); their comfort is not optimised.
+    pub also_stable: &'a [ModelledOperation],
+    /// The grasps kept.
+    pub grasps: HeldGrasps,
+    /// A configuration of these grasps to start from: object pose and joints (left, right).
+    pub start: Option<StartConfiguration>,
+    /// Weights.
+    pub weights: ComfortWeights,
+    /// Planner.
+    pub planner: ComfortPlannerKind,
+}
+
+/// A planner's answer.
+#[derive(Debug, Clone, PartialEq)]
+pub struct ComfortPlan {
+    /// The object pose in `base`.
+    pub object_pose: Isometry3<f64>,
+    /// Joint angles of the holding arms.
+    pub joints: Vec<(Side, [f64; ARM_DOF])>,
+    /// Where the person stands.
+    pub body: BodyPose,
+    /// The person's arm joints.
+    pub human_joints: [f64; HUMAN_ARM_DOF],
+    /// The tool's turn about its axis in the hand, rad.
+    pub tool_roll: f64,
+    /// Muscular comfort (Eq. 7.9).
+    pub muscular: f64,
+    /// Peripersonal-space comfort (Eq. 7.13), m.
+    pub peripersonal: f64,
+    /// `w_M muscular + w_P peripersonal` with the request's weights.
+    pub comfort: f64,
+    /// The stability verdict of the grasp under the operation at this pose, checked afresh.
+    pub verdict: Verdict,
+    /// Candidate configurations evaluated.
+    pub evaluations: usize,
+}
+
+/// The person's variables.
+#[derive(Debug, Clone, Copy, PartialEq)]
+struct Posture {
+    body: BodyPose,
+    q: [f64; HUMAN_ARM_DOF],
+    roll: f64,
+}
+
+/// A candidate with its cheap terms computed.
+#[derive(Debug, Clone)]
+struct Candidate {
+    posture: Posture,
+    object_pose: Isometry3<f64>,
+    joints: Vec<(Side, [f64; ARM_DOF])>,
+    muscular: Muscular,
+    peripersonal_m: f64,
+    score: f64,
+}
+
+/// Plans one operation (thesis Eq. 7.1 with Eq. 7.3, or the random baseline).
+///
+/// Errors: [`ComfortError::Invalid`] for bad weights, settings, grasps or operation;
+/// [`ComfortError::Infeasible`] when no start is found within `settings.attempts` object poses
+/// (the person cannot reach, or the robot cannot hold the object stably in reach).
+pub fn plan_comfort(
+    scene: &ComfortScene,
+    query: &ComfortQuery<'_>,
+    settings: &ComfortSettings,
+    rng: &mut impl Rng,
+) -> Result<ComfortPlan, ComfortError> {
+    query.weights.validate()?;
+    settings.validate()?;
+    let search = Search::new(scene, query, settings)?;
+    let best = match query.planner {
+        ComfortPlannerKind::Random => search.random_plan(rng)?,
+        _ => search.optimise(rng)?,
+    };
+    search.finish(best)
+}
+
+/// The state of one planning request.
+struct Search<'a> {
+    scene: &'a ComfortScene,
+    query: &'a ComfortQuery<'a>,
+    settings: &'a ComfortSettings,
+    weights: ComfortWeights,
+    tool_in_grip: Isometry3<f64>,
+    symmetric: bool,
+    load: ToolLoad,
+    sides: Vec<(Side, Isometry3<f64>)>,
+    evaluations: std::cell::Cell<usize>,
+}
+
+impl<'a> Search<'a> {
+    fn new(
+        scene: &'a ComfortScene,
+        query: &'a ComfortQuery<'a>,
+        settings: &'a ComfortSettings,
+    ) -> Result<Self, ComfortError> {
+        let op = query.operation;
+        let tool = scene.human.settings().tools.for_kind(op.operation.kind);
+        let sides = query.grasps.sides();
+        if sides.is_empty() {
+            return Err(ComfortError::invalid(
+                "configuration",
+                "the robot must hold the object with at least one gripper",
+            ));
+        }
+        let model = &op.model;
+        let wrench_tool = Vector6::new(0.0, 0.0, model.fz, 0.0, 0.0, model.tz);
+        if wrench_tool.iter().any(|v| !v.is_finite()) {
+            return Err(ComfortError::invalid("operation.model", "non-finite force"));
+        }
+        Ok(Self {
+            scene,
+            query,
+            settings,
+            weights: query.weights.for_planner(query.planner),
+            tool_in_grip: tool.in_grip()?,
+            symmetric: tool.symmetric,
+            load: ToolLoad {
+                wrench_tool,
+                tool_mass: tool.mass,
+            },
+            sides,
+            evaluations: std::cell::Cell::new(0),
+        })
+    }
+
+    fn floor(&self) -> f64 {
+        self.scene.human.person().floor()
+    }
+
+    fn score(&self, muscular: f64, peripersonal_m: f64) -> f64 {
+        self.weights.muscular * muscular + self.weights.peripersonal * peripersonal_m
+    }
+
+    /// The tool pose in `base` for a posture.
+    fn tool_pose(
+        &self,
+        posture: &Posture,
+    ) -> Result<(Isometry3<f64>, Isometry3<f64>), ComfortError> {
+        let body = posture.body.isometry(self.floor());
+        let grip = body * self.scene.human.chain().pose(&posture.q)?;
+        let roll = UnitQuaternion::from_axis_angle(&Vector3::z_axis(), posture.roll);
+        Ok((grip, grip * self.tool_in_grip * roll))
+    }
+
+    /// The cheap terms of a posture: the object follows the tool, the robot's joints come from
+    /// inverse kinematics seeded with `seeds`. `None` when the person cannot apply the force or
+    /// the robot cannot reach its grasps.
+    fn evaluate(
+        &self,
+        posture: Posture,
+        seeds: &[(Side, [f64; ARM_DOF])],
+        rng: &mut impl Rng,
+    ) -> Result<Option<Candidate>, ComfortError> {
+        self.evaluations.set(self.evaluations.get() + 1);
+        let (grip, tool) = self.tool_pose(&posture)?;
+        let body = posture.body.isometry(self.floor());
+        let hand = hand_wrench(&grip, &tool, &self.load);
+        let muscular = muscular_comfort(&self.scene.human, &body, &posture.q, &hand)?;
+        if !muscular.is_feasible() {
+            return Ok(None);
+        }
+        let object_pose = tool * self.query.operation.operation.pose.inverse();
+        let Some(joints) = self.robot_joints(&object_pose, seeds, rng) else {
+            return Ok(None);
+        };
+        self.candidate(posture, object_pose, joints, muscular)
+            .map(Some)
+    }
+
+    fn candidate(
+        &self,
+        posture: Posture,
+        object_pose: Isometry3<f64>,
+        joints: Vec<(Side, [f64; ARM_DOF])>,
+        muscular: Muscular,
+    ) -> Result<Candidate, ComfortError> {
+        let (person, _) = self.scene.person_points(&posture.body, &posture.q)?;
+        let robot = self.robot_points(&joints)?;
+        let peripersonal_m = peripersonal_comfort(&person, &robot);
+        Ok(Candidate {
+            posture,
+            object_pose,
+            joints,
+            score: self.score(muscular.comfort, peripersonal_m),
+            muscular,
+            peripersonal_m,
+        })
+    }
+
+    fn robot_points(
+        &self,
+        joints: &[(Side, [f64; ARM_DOF])],
+    ) -> Result<Vec<Point3<f64>>, ComfortError> {
+        let q = self.scene.robot_configuration(joints)?;
+        let poses = self.scene.robot.link_poses(&q)?;
+        Ok(self.scene.robot_points(&poses))
+    }
+
+    /// Joints of the holding arms reaching their grasps at `object_pose`, seeded per side.
+    fn robot_joints(
+        &self,
+        object_pose: &Isometry3<f64>,
+        seeds: &[(Side, [f64; ARM_DOF])],
+        rng: &mut impl Rng,
+    ) -> Option<Vec<(Side, [f64; ARM_DOF])>> {
+        self.sides
+            .iter()
+            .map(|(side, grasp)| {
+                let seed = seeds.iter().find(|(s, _)| s == side).map(|(_, q)| q);
+                let target = object_pose * grasp;
+                let arm = self.scene.arm(*side);
+                arm.ik.solve(&target, seed, rng).ok().map(|s| (*side, s.q))
+            })
+            .collect()
+    }
+
+    /// Whether `candidate` is feasible and better than `incumbent`; with `cheap_terms_first` the
+    /// comparison runs first and spares the expensive checks of a worse candidate.
+    fn accepts(
+        &self,
+        candidate: &Candidate,
+        incumbent: Option<&Candidate>,
+    ) -> Result<bool, ComfortError> {
+        let better = incumbent.is_none_or(|b| candidate.score > b.score);
+        if self.settings.cheap_terms_first && !better {
+            return Ok(false);
+        }
+        let feasible = self.is_feasible(candidate)?;
+        Ok(feasible && better)
+    }
+
+    /// The expensive constraints: clearances, collisions and the stability of the grasp.
+    fn is_feasible(&self, candidate: &Candidate) -> Result<bool, ComfortError> {
+        Ok(self.keeps_clear(candidate)?
+            && self.is_collision_free(candidate)?
+            && self.verdict(candidate)?.is_stable())
+    }
+
+    fn keeps_clear(&self, candidate: &Candidate) -> Result<bool, ComfortError> {
+        let clearance = self.scene.human.settings().min_clearance;
+        let posture = &candidate.posture;
+        let (person, hand_points) = self.scene.person_points(&posture.body, &posture.q)?;
+        let robot = self.robot_points(&candidate.joints)?;
+        if minimum_distance(&person, &robot) < clearance {
+            return Ok(false);
+        }
+        let to_object = candidate.object_pose.inverse();
+        let body = &person[..person.len() - hand_points];
+        Ok(body
+            .iter()
+            .all(|p| self.scene.shape.signed_distance(&(to_object * p)) >= clearance))
+    }
+
+    fn is_collision_free(&self, candidate: &Candidate) -> Result<bool, ComfortError> {
+        let q = self.scene.robot_configuration(&candidate.joints)?;
+        let sides: Vec<Side> = candidate.joints.iter().map(|(s, _)| *s).collect();
+        self.scene
+            .checker(&sides)
+            .is_collision_free(&q, Some(&candidate.object_pose))
+            .map_err(|e| ComfortError::invalid("robot", &e.to_string()))
+    }
+
+    fn verdict(&self, candidate: &Candidate) -> Result<Verdict, ComfortError> {
+        let grippers = candidate
+            .joints
+            .iter()
+            .map(|(side, q)| GripperState::from_arm(&self.scene.arm(*side).chain, *side, q))
+            .collect::<Result<Vec<_>, _>>()?;
+        let config = GraspConfiguration {
+            object_pose: candidate.object_pose,
+            grippers,
+        };
+        let mut verdict = Verdict::Stable {
+            margin: f64::INFINITY,
+        };
+        for op in std::iter::once(self.query.operation).chain(self.query.also_stable) {
+            let v = check_grasp(
+                &config,
+                &self.scene.object,
+                op,
+                &self.scene.limits,
+                &self.scene.options,
+            )?;
+            if !v.is_stable() {
+                return Ok(v);
+            }
+            if v.margin() < verdict.margin() {
+                verdict = v;
+            }
+        }
+        Ok(verdict)
+    }
+
+    /// Multi-start evolution strategy (the comfort, muscular and peripersonal planners).
+    fn optimise(&self, rng: &mut impl Rng) -> Result<Candidate, ComfortError> {
+        let starts = self.starts(rng)?;
+        let mut best: Option<Candidate> = None;
+        for start in starts {
+            let found = self.climb(start, rng)?;
+            if best.as_ref().is_none_or(|b| found.score > b.score) {
+                best = Some(found);
+            }
+        }
+        best.ok_or_else(|| self.infeasible())
+    }
+
+    /// (1+1)-ES with the 1/5 success rule over the person's variables.
+    fn climb(&self, start: Candidate, rng: &mut impl Rng) -> Result<Candidate, ComfortError> {
+        let mut current = start;
+        let mut step = 1.0;
+        for _ in 0..self.settings.iterations {
+            let posture = self.mutate(&current.posture, step, rng);
+            let improved = match self.evaluate(posture, &current.joints, rng)? {
+                Some(c) if self.accepts(&c, Some(&current))? => Some(c),
+                _ => None,
+            };
+            match improved {
+                Some(c) => {
+                    current = c;
+                    step = (step * 1.5).min(4.0);
+                }
+                None => step = (step * 0.9).max(0.02),
+            }
+        }
+        Ok(current)
+    }
+
+    fn mutate(&self, posture: &Posture, step: f64, rng: &mut impl Rng) -> Posture {
+        let person = self.scene.human.person();
+        let rom = self.scene.human.settings().range_of_motion.radians();
+        let mut next = *posture;
+        next.body.x =
+            (next.body.x + step * 0.04 * normal(rng)).clamp(person.area_min.x, person.area_max.x);
+        next.body.y =
+            (next.body.y + step * 0.04 * normal(rng)).clamp(person.area_min.y, person.area_max.y);
+        next.body.yaw += step * 0.08 * normal(rng);
+        for (q, [lo, hi]) in next.q.iter_mut().zip(rom) {
+            *q = (*q + step * 0.06 * normal(rng)).clamp(lo, hi);
+        }
+        if self.symmetric {
+            next.roll += step * 0.15 * normal(rng);
+        }
+        next
+    }
+
+    /// Up to `settings.starts` feasible starts: the request's configuration with the person's best
+    /// posture there first; then, alternately, object poses drawn around it with the person's best
+    /// posture, and postures drawn around a relaxed working posture at the front of the standing
+    /// area with the object following the tool.
+    fn starts(&self, rng: &mut impl Rng) -> Result<Vec<Candidate>, ComfortError> {
+        let seeds = self
+            .query
+            .start
+            .as_ref()
+            .map(|(_, joints)| known_joints(joints))
+            .unwrap_or_default();
+        let library = self.posture_library(rng)?;
+        let wanted = 2 * self.settings.starts;
+        let mut starts = Vec::new();
+        for attempt in 0..self.settings.attempts {
+            if starts.len() >= wanted {
+                break;
+            }
+            let found = match (attempt, &self.query.start) {
+                (0, Some((pose, _))) => self.best_response_at(pose, &seeds, rng)?,
+                (a, Some(_)) if a % 4 == 1 => {
+                    let pose = self.random_object_pose(rng);
+                    self.best_response_at(&pose, &seeds, rng)?
+                }
+                _ => self.human_first(&library, &seeds, rng)?,
+            };
+            starts.extend(found);
+        }
+        if starts.is_empty() {
+            return Err(self.infeasible());
+        }
+        starts.sort_by(|a, b| b.score.total_cmp(&a.score));
+        starts.truncate(self.settings.starts);
+        Ok(starts)
+    }
+
+    /// The arm postures of highest muscular comfort for this operation, best first, with the
+    /// height of the tool tip above the floor: muscular comfort depends on the arm's joints only
+    /// (gravity is along the body's z wherever it stands, and the tool's turn about its axis
+    /// leaves the force and the tip in place), so postures drawn uniformly over the range of
+    /// motion are ranked once per request.
+    fn posture_library(
+        &self,
+        rng: &mut impl Rng,
+    ) -> Result<Vec<([f64; HUMAN_ARM_DOF], f64)>, ComfortError> {
+        let human = &self.scene.human;
+        let rom = human.settings().range_of_motion.radians();
+        let mut ranked = Vec::with_capacity(LIBRARY_SAMPLES);
+        for _ in 0..LIBRARY_SAMPLES {
+            let q: [f64; HUMAN_ARM_DOF] =
+                std::array::from_fn(|i| rng.random_range(rom[i][0]..=rom[i][1]));
+            let grip = human.chain().pose(&q)?;
+            let tool = grip * self.tool_in_grip;
+            let hand = hand_wrench(&grip, &tool, &self.load);
+            let muscular = muscular_comfort(human, &Isometry3::identity(), &q, &hand)?;
+            if muscular.is_feasible() {
+                ranked.push((muscular.comfort, q, tool.translation.z));
+            }
+        }
+        ranked.sort_by(|a, b| b.0.total_cmp(&a.0));
+        Ok(ranked
+            .into_iter()
+            .take(LIBRARY_KEPT)
+            .map(|(_, q, z)| (q, z))
+            .collect())
+    }
+
+    /// A library posture whose tool tip is within 15 cm of the height of the operation at the
+    /// start pose (any library posture without a start, or when none is).
+    fn library_posture(
+        &self,
+        library: &[([f64; HUMAN_ARM_DOF], f64)],
+        rng: &mut impl Rng,
+    ) -> Option<[f64; HUMAN_ARM_DOF]> {
+        let height = self.query.start.as_ref().map(|(start, _)| {
+            (start * self.query.operation.operation.pose).translation.z - self.floor()
+        });
+        let near: Vec<&[f64; HUMAN_ARM_DOF]> = library
+            .iter()
+            .filter(|(_, z)| height.is_none_or(|h| (z - h).abs() < 0.15))
+            .map(|(q, _)| q)
+            .collect();
+        match (near.is_empty(), library.is_empty()) {
+            (false, _) => Some(*near[rng.random_range(0..near.len())]),
+            (true, false) => Some(library[rng.random_range(0..library.len())].0),
+            (true, true) => None,
+        }
+    }
+
+    /// A random posture (from the library of comfortable ones, or near the working posture),
+    /// facing the robot from the front of the standing area and moved towards the operation at
+    /// the start pose, if the robot can then hold the object stably.
+    fn human_first(
+        &self,
+        library: &[([f64; HUMAN_ARM_DOF], f64)],
+        seeds: &[(Side, [f64; ARM_DOF])],
+        rng: &mut impl Rng,
+    ) -> Result<Option<Candidate>, ComfortError> {
+        let mut posture = self.random_posture(rng);
+        if rng.random_bool(0.7)
+            && let Some(q) = self.library_posture(library, rng)
+        {
+            posture.q = q;
+        }
+        let posture = self.aligned_with_start(posture, rng)?;
+        let posture = self.shifted_towards_start(posture, rng)?;
+        match self.evaluate(posture, seeds, rng)? {
+            Some(c) if self.is_feasible(&c)? => Ok(Some(c)),
+            _ => Ok(None),
+        }
+    }
+
+    /// `count` evenly spread turns of a symmetric tool in the hand, else only `fixed`.
+    fn tool_rolls(&self, count: u32, fixed: f64) -> Vec<f64> {
+        if !self.symmetric {
+            return vec![fixed];
+        }
+        (0..count)
+            .map(|k| f64::from(k) * std::f64::consts::TAU / f64::from(count))
+            .collect()
+    }
+
+    /// `posture` with the body turned (and the tool turned in the hand, if it may) so that the
+    /// object's orientation comes closest to the request's start pose, where the robot is known
+    /// to reach its grasps: for each tool turn the best turn about the vertical is the yaw of
+    /// `R_start A^-1` (A the object's orientation in the body frame).
+    fn aligned_with_start(
+        &self,
+        mut posture: Posture,
+        rng: &mut impl Rng,
+    ) -> Result<Posture, ComfortError> {
+        let Some((start, _)) = &self.query.start else {
+            return Ok(posture);
+        };
+        let tool_in_body = self.scene.human.chain().pose(&posture.q)? * self.tool_in_grip;
+        let op = self.query.operation.operation.pose.rotation;
+        let rolls = self.tool_rolls(12, posture.roll);
+        let mut best = (f64::INFINITY, posture.body.yaw, posture.roll);
+        for roll in rolls {
+            let turn = UnitQuaternion::from_axis_angle(&Vector3::z_axis(), roll);
+            let in_body = tool_in_body.rotation * turn * op.inverse();
+            let m = (start.rotation * in_body.inverse()).to_rotation_matrix();
+            let m = m.matrix();
+            let yaw = (m[(1, 0)] - m[(0, 1)]).atan2(m[(0, 0)] + m[(1, 1)]);
+            let aligned = UnitQuaternion::from_axis_angle(&Vector3::z_axis(), yaw) * in_body;
+            let residual = aligned.angle_to(&start.rotation);
+            if residual < best.0 {
+                best = (residual, yaw, roll);
+            }
+        }
+        posture.body.yaw = best.1 + 0.1 * normal(rng);
+        posture.roll = best.2;
+        Ok(posture)
+    }
+
+    /// `posture` with the body moved on the floor so that the tool tip comes over the operation
+    /// at the request's start pose (give or take a few centimetres), within the standing area:
+    /// there the robot is known to reach its grasps, only the object's turn differs.
+    fn shifted_towards_start(
+        &self,
+        mut posture: Posture,
+        rng: &mut impl Rng,
+    ) -> Result<Posture, ComfortError> {
+        let Some((start, _)) = &self.query.start else {
+            return Ok(posture);
+        };
+        let target = (start * self.query.operation.operation.pose)
+            .translation
+            .vector;
+        let (_, tool) = self.tool_pose(&posture)?;
+        let tip = tool.translation.vector;
+        let person = self.scene.human.person();
+        posture.body.x = (posture.body.x + target.x - tip.x + 0.05 * normal(rng))
+            .clamp(person.area_min.x, person.area_max.x);
+        posture.body.y = (posture.body.y + target.y - tip.y + 0.05 * normal(rng))
+            .clamp(person.area_min.y, person.area_max.y);
+        Ok(posture)
+    }
+
+    fn random_posture(&self, rng: &mut impl Rng) -> Posture {
+        let human = &self.scene.human;
+        let person = human.person();
+        let rom = human.settings().range_of_motion.radians();
+        let front = (person.area_min.x + 0.4).min(person.area_max.x);
+        let x = rng.random_range(person.area_min.x..=front);
+        let y = rng.random_range(person.area_min.y..=person.area_max.y);
+        let towards_robot = (-y).atan2(-x);
+        let working = human.working_posture();
+        let q =
+            std::array::from_fn(|i| (working[i] + 0.5 * normal(rng)).clamp(rom[i][0], rom[i][1]));
+        let roll = if self.symmetric {
+            rng.random_range(0.0..std::f64::consts::TAU)
+        } else {
+            0.0
+        };
+        Posture {
+            body: BodyPose {
+                x,
+                y,
+                yaw: towards_robot + 0.3 * normal(rng),
+            },
+            q,
+            roll,
+        }
+    }
+
+    /// The random planner (thesis §7.4.2): an object pose drawn in the robot's reachable space
+    /// (uniform joint angles of the first holding arm, the object following its grasp), the first
+    /// inverse kinematics solution of the other arm, kept when the grasp is stable and nothing
+    /// collides, and the person's best posture there (Eq. 7.3); drawn again while the person
+    /// cannot apply the operation.
+    fn random_plan(&self, rng: &mut impl Rng) -> Result<Candidate, ComfortError> {
+        let (side, grasp) = self.sides[0];
+        let arm = self.scene.arm(side);
+        for _ in 0..self.settings.random_attempts {
+            let q = arm.ik.random_configuration(rng);
+            let gripper = arm.chain.pose(&q)?;
+            let pose = gripper * grasp.inverse();
+            if let Some(c) = self.best_response_at(&pose, &[(side, q)], rng)? {
+                return Ok(c);
+            }
+        }
+        Err(self.infeasible())
+    }
+
+    /// At a fixed object pose: the robot's joints (first inverse kinematics solution), then the
+    /// person's most comfortable feasible posture over tool turns and body placements (Eq. 7.3).
+    fn best_response_at(
+        &self,
+        object_pose: &Isometry3<f64>,
+        seeds: &[(Side, [f64; ARM_DOF])],
+        rng: &mut impl Rng,
+    ) -> Result<Option<Candidate>, ComfortError> {
+        let Some(joints) = self.robot_joints(object_pose, seeds, rng) else {
+            return Ok(None);
+        };
+        let tool = object_pose * self.query.operation.operation.pose;
+        let mut best: Option<Candidate> = None;
+        for posture in self.postures_reaching(&tool, rng) {
+            self.evaluations.set(self.evaluations.get() + 1);
+            let (grip, tool_pose) = self.tool_pose(&posture)?;
+            let body = posture.body.isometry(self.floor());
+            let hand = hand_wrench(&grip, &tool_pose, &self.load);
+            let muscular = muscular_comfort(&self.scene.human, &body, &posture.q, &hand)?;
+            if !muscular.is_feasible() {
+                continue;
+            }
+            let c = self.candidate(posture, *object_pose, joints.clone(), muscular)?;
+            if self.accepts(&c, best.as_ref())? {
+                best = Some(c);
+            }
+        }
+        Ok(best)
+    }
+
+    /// Postures whose tool reaches `tool` (in `base`): for each tool turn and body placement
+    /// facing the tool, the arm's inverse kinematics.
+    fn postures_reaching(&self, tool: &Isometry3<f64>, rng: &mut impl Rng) -> Vec<Posture> {
+        let human = &self.scene.human;
+        let rolls = self.tool_rolls(6, 0.0);
+        let mut postures = Vec::new();
+        for roll in rolls {
+            let turn = UnitQuaternion::from_axis_angle(&Vector3::z_axis(), roll);
+            let grip = tool * turn.inverse() * self.tool_in_grip.inverse();
+            for body in self.placements(&grip.translation.vector) {
+                let in_body = body.isometry(self.floor()).inverse() * grip;
+                let seed = human.working_posture();
+                if let Ok(solution) = human.ik().solve(&in_body, Some(&seed), rng) {
+                    postures.push(Posture {
+                        body,
+                        q: solution.q,
+                        roll,
+                    });
+                }
+            }
+        }
+        postures
+    }
+
+    /// Body placements within the standing area with the grip ahead of the shoulder: facing
+    /// directions around the one from the area towards the grip, at three horizontal reaches.
+    fn placements(&self, grip: &Vector3<f64>) -> Vec<BodyPose> {
+        let human = &self.scene.human;
+        let person = human.person();
+        let centre = (person.area_min.coords + person.area_max.coords) / 2.0;
+        let facing = (grip.y - centre.y).atan2(grip.x - centre.x);
+        let shoulder = human.shoulder();
+        let mut placements = Vec::new();
+        for turn in [-0.8, -0.4, 0.0, 0.4, 0.8] {
+            let yaw = facing + turn;
+            let rotation = UnitQuaternion::from_axis_angle(&Vector3::z_axis(), yaw);
+            for fraction in [0.45, 0.6, 0.75] {
+                let ahead = Vector3::new(fraction * human.reach(), 0.0, 0.0);
+                let offset = rotation * (Vector3::new(shoulder.x, shoulder.y, 0.0) + ahead);
+                let x = (grip.x - offset.x).clamp(person.area_min.x, person.area_max.x);
+                let y = (grip.y - offset.y).clamp(person.area_min.y, person.area_max.y);
+                placements.push(BodyPose { x, y, yaw });
+            }
+        }
+        placements
+    }
+
+    /// A pose around the request's start pose (tilted by at most `max_tilt`, turned about the
+    /// vertical, moved within the region), or uniform in the region without a start.
+    fn random_object_pose(&self, rng: &mut impl Rng) -> Isometry3<f64> {
+        let Some((start, _)) = &self.query.start else {
+            return self.uniform_object_pose(rng);
+        };
+        let tilt_axis = Vector3::new(normal(rng), normal(rng), 0.0);
+        let tilt = nalgebra::Unit::try_new(tilt_axis, 1e-9)
+            .map(|axis| {
+                UnitQuaternion::from_axis_angle(
+                    &axis,
+                    rng.random_range(0.0..=self.settings.max_tilt),
+                )
+            })
+            .unwrap_or_else(UnitQuaternion::identity);
+        let yaw = UnitQuaternion::from_axis_angle(
+            &Vector3::z_axis(),
+            rng.random_range(-std::f64::consts::PI..std::f64::consts::PI),
+        );
+        let mut pose = *start;
+        pose.rotation = yaw * tilt * start.rotation;
+        pose.translation.vector = self.region_point(rng);
+        pose
+    }
+
+    /// Uniform position in the region, uniform orientation.
+    fn uniform_object_pose(&self, rng: &mut impl Rng) -> Isometry3<f64> {
+        let q = nalgebra::Quaternion::new(normal(rng), normal(rng), normal(rng), normal(rng));
+        let rotation = UnitQuaternion::try_new(q, 1e-9).unwrap_or_else(UnitQuaternion::identity);
+        Isometry3::from_parts(self.region_point(rng).into(), rotation)
+    }
+
+    fn region_point(&self, rng: &mut impl Rng) -> Vector3<f64> {
+        let (lo, hi) = (self.settings.region_min, self.settings.region_max);
+        Vector3::from_fn(|i, _| {
+            if hi[i] > lo[i] {
+                rng.random_range(lo[i]..=hi[i])
+            } else {
+                lo[i]
+            }
+        })
+    }
+
+    fn infeasible(&self) -> ComfortError {
+        let person = self.scene.human.person();
+        let tries = match self.query.planner {
+            ComfortPlannerKind::Random => self.settings.random_attempts,
+            _ => self.settings.attempts,
+        };
+        ComfortError::Infeasible(format!(
+            "no object pose within {} tries lets the robot hold the object stably while a person of \
+             {:.2} m standing in x {:.2}..{:.2}, y {:.2}..{:.2} applies operation {} ({})",
+            tries,
+            person.height,
+            person.area_min.x,
+            person.area_max.x,
+            person.area_min.y,
+            person.area_max.y,
+            self.query.operation.index,
+            self.query.operation.operation.kind.name(),
+        ))
+    }
+
+    /// The answer, with its stability re-checked.
+    fn finish(&self, best: Candidate) -> Result<ComfortPlan, ComfortError> {
+        let verdict = self.verdict(&best)?;
+        let peripersonal = best.peripersonal_m;
+        let w = self.query.weights;
+        Ok(ComfortPlan {
+            object_pose: best.object_pose,
+            joints: best.joints.clone(),
+            body: best.posture.body,
+            human_joints: best.posture.q,
+            tool_roll: best.posture.roll,
+            muscular: best.muscular.comfort,
+            peripersonal,
+            comfort: w.muscular * best.muscular.comfort + w.peripersonal * peripersonal,
+            verdict,
+            evaluations: self.evaluations.get(),
+        })
+    }
+}
+
+fn known_joints(joints: &[Option<[f64; ARM_DOF]>; 2]) -> Vec<(Side, [f64; ARM_DOF])> {
+    [(Side::Left, joints[0]), (Side::Right, joints[1])]
+        .into_iter()
+        .filter_map(|(side, q)| q.map(|q| (side, q)))
+        .collect()
+}
+
+/// A standard normal draw.
+fn normal(rng: &mut impl Rng) -> f64 {
+    rng.sample(StandardNormal)
+}

@@ -1,0 +1,836 @@
+//! The experiments of thesis §7.4: table 7.1 ("Average results of four planners on 16 cutting and 9
+//! drilling operations", normalised by the random planner) and figure 7.5 (muscular comfort along
+//! the circle of cuts at the best and the worst posture).
+//!
+//! For every operation the robot keeps one bimanual grasp: the first of the chapter-5 grasp
+//! candidates of the board (§5.2.1) that is stable for that operation at the board's task pose;
+//! that configuration is also the comfort planners' first start. Typical use: [`run`] with
+//! [`Settings::default`], then [`format_table`]; [`comfort_curve`] and [`curve_svg`] for the figure.
+
+use std::fmt::Write as _;
+use std::time::Instant;
+
+use rand::SeedableRng;
+use rand_chacha::ChaCha8Rng;
+use serde::{Deserialize, Serialize};
+
+use super::collision_filter::CollisionFilter;
+use super::error::ExperimentError;
+use crate::comfort::{
+    BodyPose, ComfortError, ComfortPlan, ComfortPlannerKind, ComfortQuery, ComfortScene,
+    ComfortSettings, ComfortWeights, HeldGrasps, HumanArm, HumanModelSettings, HumanStrength,
+    Person, ToolLoad, hand_wrench, muscular_comfort,
+};
+use crate::graph::{ArmContact, Candidate, GraspCandidateSettings, grasp_candidates};
+use crate::robot::collision::AllowedCollisions;
+use crate::robot::{ARM_DOF, RobotModel};
+use crate::stability::{
+    CheckOptions, GraspConfiguration, GripLimits, GripperState, Side, check_grasp,
+};
+use crate::task::patterns::{CircularCut, DrillingGrid};
+use crate::task::{ModelledOperation, ObjectDescription, OperationLibrary, model_task};
+
+/// Baxter's allowed self-collision pairs (compiled in, like the URDF).
+const BAXTER_ALLOWED: &str =
+    include_str!("../../../../config/robot/baxter_allowed_collisions.yaml");
+
+/// The operation families of table 7.1.
+pub const FAMILIES: [&str; 2] = ["cutting", "drilling"];
+
+/// Table 7.1, normalised muscular and peripersonal comfort per family and planner (comfort,
+/// peripersonal, muscular; the random planner is 1).
+pub fn thesis_values(family: &str, planner: ComfortPlannerKind) -> Option<(f64, f64)> {
+    let value = match (family, planner) {
+        (_, ComfortPlannerKind::Random) => (1.0, 1.0),
+        ("cutting", ComfortPlannerKind::Comfort) => (11.19, 2.08),
+        ("cutting", ComfortPlannerKind::Peripersonal) => (0.34, 2.09),
+        ("cutting", ComfortPlannerKind::Muscular) => (15.66, 1.02),
+        ("drilling", ComfortPlannerKind::Comfort) => (19.24, 2.55),
+        ("drilling", ComfortPlannerKind::Peripersonal) => (5.78, 2.51),
+        ("drilling", ComfortPlannerKind::Muscular) => (22.45, 0.94),
+        _ => return None,
+    };
+    Some(value)
+}
+
+/// Experiment settings. Serde type with defaults; unknown keys are errors.
+#[derive(Debug, Clone, PartialEq, Serialize, Deserialize)]
+#[serde(default, deny_unknown_fields)]
+pub struct Settings {
+    /// Seed of everything random.
+    pub seed: u64,
+    /// Cutting operations on the circle (thesis: 16).
+    pub cuts: usize,
+    /// Radius of the circle, m.
+    pub radius: f64,
+    /// Drilling grid rows and columns (thesis: 3 x 3).
+    pub grid: [usize; 2],
+    /// Operations used per family (0: all); for quick runs.
+    pub operations: usize,
+    /// The person.
+    pub person: PersonSettings,
+    /// Comfort weights (thesis: equal).
+    pub weights: ComfortWeights,
+    /// The planners' search settings.
+    pub search: ComfortSettings,
+    /// Grasp candidates to choose each operation's grasp from.
+    pub candidates: GraspCandidateSettings,
+}
+
+/// The person of the experiment (serde form of [`Person`], right-handed).
+#[derive(Debug, Clone, Copy, PartialEq, Serialize, Deserialize)]
+#[serde(default, deny_unknown_fields)]
+pub struct PersonSettings {
+    /// Height, m.
+    pub height: f64,
+    /// Mass, kg.
+    pub mass: f64,
+}
+
+impl Default for PersonSettings {
+    fn default() -> Self {
+        let average = Person::average();
+        Self {
+            height: average.height,
+            mass: average.mass,
+        }
+    }
+}
+
+impl Default for Settings {
+    fn default() -> Self {
+        Self {
+            seed: 7,
+            cuts: 16,
+            radius: 0.12,
+            grid: [3, 3],
+            operations: 0,
+            person: PersonSettings::default(),
+            weights: ComfortWeights::default(),
+            search: ComfortSettings::default(),
+            candidates: GraspCandidateSettings {
+                count: 400,
+                object_yaws: vec![
+                    std::f64::consts::FRAC_PI_2,
+                    0.0,
+                    std::f64::consts::FRAC_PI_4,
+                    -std::f64::consts::FRAC_PI_4,
+                ],
+                ..GraspCandidateSettings::default()
+            },
+        }
+    }
+}
+
+/// One planner on one family.
+#[derive(Debug, Clone, PartialEq, Serialize, Deserialize)]
+pub struct Row {
+    /// `cutting` or `drilling`.
+    pub family: String,
+    /// Planner name.
+    pub planner: String,
+    /// Operations planned.
+    pub operations: usize,
+    /// Mean muscular comfort.
+    pub muscular: f64,
+    /// Mean peripersonal-space comfort, m.
+    pub peripersonal: f64,
+    /// Mean muscular comfort over the random planner's (ratio of means).
+    pub muscular_normalised: f64,
+    /// Mean peripersonal comfort over the random planner's (ratio of means).
+    pub peripersonal_normalised: f64,
+    /// Mean over operations of the per-operation ratio to the random planner, muscular.
+    pub muscular_mean_ratio: f64,
+    /// The same for the peripersonal comfort.
+    pub peripersonal_mean_ratio: f64,
+    /// Thesis values (normalised muscular, peripersonal).
+    pub thesis: Option<(f64, f64)>,
+    /// Mean planning time per operation, ms.
+    pub ms_per_operation: f64,
+    /// Operations whose answer the stability re-check found stable.
+    pub stable: usize,
+}
+
+/// The operations of one family, with the board.
+pub fn family_operations(
+    settings: &Settings,
+    family: &str,
+) -> Result<(ObjectDescription, Vec<ModelledOperation>), ExperimentError> {
+    let board = settings.candidates.sampling.board;
+    let task = match family {
+        "cutting" => CircularCut {
+            board,
+            centre: [0.0, 0.0],
+            radius: settings.radius,
+            count: settings.cuts,
+        }
+        .generate()?,
+        "drilling" => DrillingGrid {
+            board,
+            rows: settings.grid[0],
+            columns: settings.grid[1],
+            ..DrillingGrid::default()
+        }
+        .generate()?,
+        other => {
+            return Err(ExperimentError::BadSetting {
+                field: "family".into(),
+                reason: format!("unknown family {other:?} (cutting, drilling)"),
+            });
+        }
+    };
+    let mut operations = model_task(&task, &OperationLibrary::thesis())?.operations;
+    if settings.operations > 0 {
+        operations.truncate(settings.operations);
+    }
+    Ok((task.object, operations))
+}
+
+/// The shared robot and person.
+pub struct Bench {
+    model: RobotModel,
+    allowed: AllowedCollisions,
+    human: HumanArm,
+}
+
+impl std::fmt::Debug for Bench {
+    fn fmt(&self, f: &mut std::fmt::Formatter<'_>) -> std::fmt::Result {
+        f.debug_struct("Bench").finish_non_exhaustive()
+    }
+}
+
+impl Bench {
+    /// Baxter, its allowed collisions and the person of `settings`.
+    pub fn new(settings: &Settings) -> Result<Self, ExperimentError> {
+        let person = Person {
+            height: settings.person.height,
+            mass: settings.person.mass,
+            ..Person::average()
+        };
+
+        let human = HumanArm::new(
+            &person,
+            &HumanModelSettings::bundled().map_err(comfort_error)?,
+            &HumanStrength::bundled().map_err(comfort_error)?,
+        )
+        .map_err(comfort_error)?;
+        Ok(Self {
+            model: RobotModel::baxter()?,
+            allowed: AllowedCollisions::from_yaml_str(BAXTER_ALLOWED)?,
+            human,
+        })
+    }
+
+    /// The comfort scene of `object`.
+    pub fn scene(&self, object: &ObjectDescription) -> Result<ComfortScene, ExperimentError> {
+        ComfortScene::new(
+            &self.model,
+            &self.allowed,
+            self.human.clone(),
+            object,
+            GripLimits::thesis(),
+            CheckOptions::default(),
+        )
+        .map_err(comfort_error)
+    }
+
+    /// For each operation, the first grasp candidate stable for it at the board's task pose.
+    pub fn grasps_for(
+        &self,
+        settings: &Settings,
+        object: &ObjectDescription,
+        operations: &[ModelledOperation],
+    ) -> Result<Vec<Option<Candidate>>, ExperimentError> {
+        let mut rng = ChaCha8Rng::seed_from_u64(settings.seed);
+        let environment = CollisionFilter::empty_environment();
+        let candidates = grasp_candidates(
+            &self.model,
+            &self.allowed,
+            &environment,
+            &settings.candidates,
+            &mut rng,
+        )
+        .map_err(|e| ExperimentError::BadSetting {
+            field: "candidates".into(),
+            reason: e.to_string(),
+        })?;
+        let scene = self.scene(object)?;
+        operations
+            .iter()
+            .map(|op| first_stable(&scene, &candidates, object, op))
+            .collect()
+    }
+}
+
+fn comfort_error(e: ComfortError) -> ExperimentError {
+    ExperimentError::BadSetting {
+        field: "comfort".into(),
+        reason: e.to_string(),
+    }
+}
+
+fn first_stable(
+    scene: &ComfortScene,
+    candidates: &[Candidate],
+    object: &ObjectDescription,
+    op: &ModelledOperation,
+) -> Result<Option<Candidate>, ExperimentError> {
+    for candidate in candidates {
+        let config = grasp_configuration(scene, candidate)?;
+        let verdict = check_grasp(
+            &config,
+            object,
+            op,
+            &GripLimits::thesis(),
+            &CheckOptions::default(),
+        )
+        .map_err(|e| ExperimentError::BadSetting {
+            field: "candidates".into(),
+            reason: e.to_string(),
+        })?;
+        if verdict.is_stable() {
+            return Ok(Some(candidate.clone()));
+        }
+    }
+    Ok(None)
+}
+
+fn arm_joints(candidate: &Candidate) -> [Option<[f64; ARM_DOF]>; 2] {
+    [candidate.left.joints, candidate.right.joints]
+}
+
+fn grasp_configuration(
+    scene: &ComfortScene,
+    candidate: &Candidate,
+) -> Result<GraspConfiguration, ExperimentError> {
+    let mut grippers = Vec::new();
+    for (side, q) in [Side::Left, Side::Right]
+        .into_iter()
+        .zip(arm_joints(candidate))
+    {
+        if let Some(q) = q {
+            let chain = &scene.arm(side).chain;
+            grippers.push(GripperState::from_arm(chain, side, &q)?);
+        }
+    }
+    Ok(GraspConfiguration {
+        object_pose: candidate.object_pose,
+        grippers,
+    })
+}
+
+/// The grasps of a candidate.
+pub fn held_grasps(candidate: &Candidate) -> HeldGrasps {
+    let grasp = |contact: &ArmContact| match contact {
+        ArmContact::Grasp(pose) => Some(*pose),
+        _ => None,
+    };
+    HeldGrasps {
+        left: grasp(&candidate.left.contact),
+        right: grasp(&candidate.right.contact),
+    }
+}
+
+/// The query of one operation with its grasp candidate.
+pub fn query<'a>(
+    op: &'a ModelledOperation,
+    candidate: &Candidate,
+    weights: ComfortWeights,
+    planner: ComfortPlannerKind,
+) -> ComfortQuery<'a> {
+    ComfortQuery {
+        operation: op,
+        also_stable: &[],
+        grasps: held_grasps(candidate),
+        start: Some((candidate.object_pose, arm_joints(candidate))),
+        weights,
+        planner,
+    }
+}
+
+/// Runs table 7.1: both families, the four planners, every operation with a stable grasp.
+pub fn run(settings: &Settings) -> Result<Vec<Row>, ExperimentError> {
+    let bench = Bench::new(settings)?;
+    let mut rows = Vec::new();
+    for family in FAMILIES {
+        let (object, operations) = family_operations(settings, family)?;
+        let scene = bench.scene(&object)?;
+        let grasps = bench.grasps_for(settings, &object, &operations)?;
+        let plans = plan_family(settings, &scene, &operations, &grasps)?;
+        rows.extend(family_rows(family, &plans));
+    }
+    Ok(rows)
+}
+
+/// Each planner's answers per operation (`None`: no answer), and its time per operation.
+type FamilyPlans = Vec<(ComfortPlannerKind, Vec<Option<ComfortPlan>>, f64)>;
+
+fn plan_family(
+    settings: &Settings,
+    scene: &ComfortScene,
+    operations: &[ModelledOperation],
+    grasps: &[Option<Candidate>],
+) -> Result<FamilyPlans, ExperimentError> {
+    let mut plans = Vec::new();
+    for (k, planner) in ComfortPlannerKind::ALL.into_iter().enumerate() {
+        let started = Instant::now();
+        let mut answers = Vec::new();
+        for (i, (op, grasp)) in operations.iter().zip(grasps).enumerate() {
+            let Some(candidate) = grasp else {
+                answers.push(None);
+                continue;
+            };
+            let mut rng = ChaCha8Rng::seed_from_u64(settings.seed ^ ((k as u64) << 32) ^ i as u64);
+            let q = query(op, candidate, settings.weights, planner);
+            answers.push(crate::comfort::plan_comfort(scene, &q, &settings.search, &mut rng).ok());
+        }
+        let ms = started.elapsed().as_secs_f64() * 1e3 / operations.len().max(1) as f64;
+        plans.push((planner, answers, ms));
+    }
+    Ok(plans)
+}
+
+fn family_rows(family: &str, plans: &FamilyPlans) -> Vec<Row> {
+    let random = &plans
+        .iter()
+        .find(|(p, _, _)| *p == ComfortPlannerKind::Random)
+        .expect("the random planner runs")
+        .1;
+    plans
+        .iter()
+        .map(|(planner, answers, ms)| row(family, *planner, answers, random, *ms))
+        .collect()
+}
+
+fn row(
+    family: &str,
+    planner: ComfortPlannerKind,
+    answers: &[Option<ComfortPlan>],
+    random: &[Option<ComfortPlan>],
+    ms: f64,
+) -> Row {
+    let pairs: Vec<(&ComfortPlan, &ComfortPlan)> = answers
+        .iter()
+        .zip(random)
+        .filter_map(|(a, r)| Some((a.as_ref()?, r.as_ref()?)))
+        .collect();
+    let mean = |f: &dyn Fn(&(&ComfortPlan, &ComfortPlan)) -> f64| {
+        pairs.iter().map(f).sum::<f64>() / pairs.len().max(1) as f64
+    };
+    let (m, p) = (mean(&|(a, _)| a.muscular), mean(&|(a, _)| a.peripersonal));
+    let (rm, rp) = (mean(&|(_, r)| r.muscular), mean(&|(_, r)| r.peripersonal));
+    Row {
+        family: family.to_owned(),
+        planner: planner.name().to_owned(),
+        operations: pairs.len(),
+        muscular: m,
+        peripersonal: p,
+        muscular_normalised: m / rm,
+        peripersonal_normalised: p / rp,
+        muscular_mean_ratio: mean(&|(a, r)| a.muscular / r.muscular),
+        peripersonal_mean_ratio: mean(&|(a, r)| a.peripersonal / r.peripersonal),
+        thesis: thesis_values(family, planner),
+        ms_per_operation: ms,
+        stable: pairs.iter().filter(|(a, _)| a.verdict.is_stable()).count(),
+    }
+}
+
+/// Table 7.1 beside the thesis' values.
+pub fn format_table(rows: &[Row]) -> String {
+    let mut out = String::new();
+    let _ = writeln!(
+        out,
+        "Table 7.1: comfort normalised by the random planner (ratio of means; mean of per-operation ratios in brackets)"
+    );
+    let _ = writeln!(
+        out,
+        "{:<9} {:<13} {:>4} {:>8} {:>8} {:>18} {:>18} {:>16} {:>9} {:>7}",
+        "family",
+        "planner",
+        "ops",
+        "musc",
+        "perip cm",
+        "musc norm",
+        "perip norm",
+        "thesis m/p",
+        "ms/op",
+        "stable"
+    );
+    for r in rows {
+        let thesis = r
+            .thesis
+            .map_or("-".to_owned(), |(m, p)| format!("{m:.2}/{p:.2}"));
+        let _ = writeln!(
+            out,
+            "{:<9} {:<13} {:>4} {:>8.2} {:>8.2} {:>8.2} ({:>7.2}) {:>8.2} ({:>7.2}) {:>16} {:>9.1} {:>7}",
+            r.family,
+            r.planner,
+            r.operations,
+            r.muscular,
+            r.peripersonal,
+            r.muscular_normalised,
+            r.muscular_mean_ratio,
+            r.peripersonal_normalised,
+            r.peripersonal_mean_ratio,
+            thesis,
+            r.ms_per_operation,
+            r.stable,
+        );
+    }
+    out
+}
+
+/// Figure 7.5: for each cut of the circle, the muscular comfort of the best and the worst of the
+/// person's arm postures (inverse kinematics solutions) with the person, the robot and the board
+/// fixed where the comfort planner put them for the first cut. `None` where no posture reaches.
+pub fn comfort_curve(settings: &Settings) -> Result<Vec<Option<(f64, f64)>>, ExperimentError> {
+    let bench = Bench::new(settings)?;
+    let (object, operations) = family_operations(settings, "cutting")?;
+    let scene = bench.scene(&object)?;
+    let grasps = bench.grasps_for(settings, &object, &operations)?;
+    let (Some(op), Some(Some(candidate))) = (operations.first(), grasps.first()) else {
+        return Err(ExperimentError::BadSetting {
+            field: "cuts".into(),
+            reason: "no stable grasp for the first cut".into(),
+        });
+    };
+    let mut rng = ChaCha8Rng::seed_from_u64(settings.seed);
+    let q = query(op, candidate, settings.weights, ComfortPlannerKind::Comfort);
+    let plan = crate::comfort::plan_comfort(&scene, &q, &settings.search, &mut rng)
+        .map_err(comfort_error)?;
+    operations
+        .iter()
+        .map(|op| curve_point(&bench.human, &plan.object_pose, &plan.body, op, &mut rng))
+        .collect()
+}
+
+fn curve_point(
+    human: &HumanArm,
+    object_pose: &nalgebra::Isometry3<f64>,
+    body: &BodyPose,
+    op: &ModelledOperation,
+    rng: &mut ChaCha8Rng,
+) -> Result<Option<(f64, f64)>, ExperimentError> {
+    let tool_spec = human.settings().tools.for_kind(op.operation.kind);
+    let tool = object_pose * op.operation.pose;
+    let grip = tool * tool_spec.in_grip().map_err(comfort_error)?.inverse();
+    let frame = body.isometry(human.person().floor());
+    let target = frame.inverse() * grip;
+    let load = ToolLoad {
+        wrench_tool: nalgebra::Vector6::new(0.0, 0.0, op.model.fz, 0.0, 0.0, op.model.tz),
+        tool_mass: tool_spec.mass,
+    };
+    let hand = hand_wrench(&grip, &tool, &load);
+    let Ok(solutions) = human.ik().solve_many(&target, 60, rng) else {
+        return Ok(None);
+    };
+    let comforts: Vec<f64> = solutions
+        .iter()
+        .filter_map(|s| muscular_comfort(human, &frame, &s.q, &hand).ok())
+        .filter(|m| m.is_feasible())
+        .map(|m| m.comfort)
+        .collect();
+    let best = comforts.iter().copied().fold(f64::NAN, f64::max);
+    let worst = comforts.iter().copied().fold(f64::NAN, f64::min);
+    Ok((!comforts.is_empty()).then_some((best, worst)))
+}
+
+/// An SVG line plot of figure 7.5: best and worst muscular comfort per cut.
+pub fn curve_svg(curve: &[Option<(f64, f64)>]) -> String {
+    let (width, height, margin) = (640.0, 360.0, 50.0);
+    let top = curve
+        .iter()
+        .flatten()
+        .map(|(b, _)| *b)
+        .fold(1.0_f64, f64::max);
+    let n = curve.len().max(2) as f64 - 1.0;
+    let x = |i: usize| margin + (width - 2.0 * margin) * i as f64 / n;
+    let y = |v: f64| height - margin - (height - 2.0 * margin) * v / top;
+    let line = |pick: fn(&(f64, f64)) -> f64| {
+        curve
+            .iter()
+            .enumerate()
+            .filter_map(|(i, p)| p.as_ref().map(|p| format!("{:.1},{:.1}", x(i), y(pick(p)))))
+            .collect::<Vec<_>>()
+            .join(" ")
+    };
+    let mut svg = String::new();
+    let _ = writeln!(
+        svg,
+        "<svg xmlns=\"http://www.w3.org/2000/svg\" width=\"{width}\" height=\"{height}\" font-family=\"sans-serif\" font-size=\"12\">"
+    );
+    let _ = writeln!(svg, "<rect width=\"100%\" height=\"100%\" fill=\"white\"/>");
+    let _ = writeln!(
+        svg,
+        "<text x=\"{margin}\" y=\"24\" font-size=\"14\">Muscular comfort along the circular cut (thesis Fig. 7.5)</text>"
+    );
+    let (x0, y0, x1) = (margin, height - margin, width - margin);
+    let _ = writeln!(
+        svg,
+        "<line x1=\"{x0}\" y1=\"{y0}\" x2=\"{x1}\" y2=\"{y0}\" stroke=\"black\"/>"
+    );
+    let _ = writeln!(
+        svg,
+        "<line x1=\"{x0}\" y1=\"{y0}\" x2=\"{x0}\" y2=\"{margin}\" stroke=\"black\"/>"
+    );
+    for (i, _) in curve.iter().enumerate() {
+        let _ = writeln!(
+            svg,
+            "<text x=\"{:.1}\" y=\"{:.1}\" text-anchor=\"middle\">f{}</text>",
+            x(i),
+            y0 + 16.0,
+            i + 1
+        );
+    }
+    let _ = writeln!(
+        svg,
+        "<text x=\"8\" y=\"{:.1}\">{top:.1}</text>",
+        y(top) + 4.0
+    );
+    let _ = writeln!(svg, "<text x=\"8\" y=\"{:.1}\">0</text>", y0 + 4.0);
+    let _ = writeln!(
+        svg,
+        "<polyline fill=\"none\" stroke=\"#d95f02\" stroke-width=\"2.5\" points=\"{}\"/>",
+        line(|p| p.0)
+    );
+    let _ = writeln!(
+        svg,
+        "<polyline fill=\"none\" stroke=\"#fdb863\" stroke-width=\"2\" points=\"{}\"/>",
+        line(|p| p.1)
+    );
+    let _ = writeln!(
+        svg,
+        "<text x=\"{:.1}\" y=\"40\" fill=\"#d95f02\">best posture</text>",
+        x1 - 120.0
+    );
+    let _ = writeln!(
+        svg,
+        "<text x=\"{:.1}\" y=\"56\" fill=\"#fdb863\">worst posture</text>",
+        x1 - 120.0
+    );
+    svg.push_str("</svg>\n");
+    svg
+}
+
+#[cfg(test)]
+mod tests {
+    use nalgebra::{UnitQuaternion, Vector3};
+
+    use super::*;
+    use crate::comfort::{ComfortError, minimum_distance, plan_comfort};
+
+    fn small() -> Settings {
+        Settings {
+            operations: 3,
+            ..Settings::default()
+        }
+    }
+
+    /// Re-checks an answer without the planner's code: both ends of the kinematic chain meet at
+    /// the tool, every joint is within its range, the person stands in the area, nothing
+    /// collides, the person keeps clear of the robot, the force can be applied, and a fresh grasp
+    /// check finds the object stable.
+    fn assert_feasible(scene: &ComfortScene, q: &ComfortQuery<'_>, plan: &ComfortPlan) {
+        let human = scene.human();
+        let person = human.person();
+        let tool_spec = human.settings().tools.for_kind(q.operation.operation.kind);
+        let body = plan.body.isometry(person.floor());
+        let grip = body * human.chain().pose(&plan.human_joints).unwrap();
+        let roll = UnitQuaternion::from_axis_angle(&Vector3::z_axis(), plan.tool_roll);
+        let tool = grip * tool_spec.in_grip().unwrap() * roll;
+        let wanted = plan.object_pose * q.operation.operation.pose;
+        // Within the arm's inverse kinematics tolerances (0.1 mm and 1 mrad at the grip).
+        assert!((tool.translation.vector - wanted.translation.vector).norm() < 5e-4);
+        assert!(tool.rotation.angle_to(&wanted.rotation) < 1.01e-3);
+        human
+            .chain()
+            .chain()
+            .check_limits(&plan.human_joints)
+            .unwrap();
+        assert!((person.area_min.x..=person.area_max.x).contains(&plan.body.x));
+        assert!((person.area_min.y..=person.area_max.y).contains(&plan.body.y));
+        let mut grippers = Vec::new();
+        for (side, joints) in &plan.joints {
+            let chain = &scene.arm(*side).chain;
+            let grasp = match side {
+                Side::Left => q.grasps.left.unwrap(),
+                Side::Right => q.grasps.right.unwrap(),
+            };
+            let reached = chain.pose(joints).unwrap();
+            let target = plan.object_pose * grasp;
+            assert!((reached.translation.vector - target.translation.vector).norm() < 1e-4);
+            grippers.push(GripperState::from_arm(chain, *side, joints).unwrap());
+        }
+        let config = GraspConfiguration {
+            object_pose: plan.object_pose,
+            grippers,
+        };
+        let verdict = check_grasp(
+            &config,
+            scene.object(),
+            q.operation,
+            &GripLimits::thesis(),
+            &CheckOptions::default(),
+        );
+        assert!(verdict.unwrap().is_stable());
+        let robot_q = scene.robot_configuration(&plan.joints).unwrap();
+        let sides: Vec<Side> = plan.joints.iter().map(|(s, _)| *s).collect();
+        let free = scene
+            .checker(&sides)
+            .is_collision_free(&robot_q, Some(&plan.object_pose));
+        assert!(free.unwrap());
+        let poses = scene.robot.link_poses(&robot_q).unwrap();
+        let (points, _) = scene.person_points(&plan.body, &plan.human_joints).unwrap();
+        let clearance = minimum_distance(&points, &scene.robot_points(&poses));
+        assert!(clearance >= human.settings().min_clearance);
+        let load = ToolLoad {
+            wrench_tool: nalgebra::Vector6::new(
+                0.0,
+                0.0,
+                q.operation.model.fz,
+                0.0,
+                0.0,
+                q.operation.model.tz,
+            ),
+            tool_mass: tool_spec.mass,
+        };
+        let muscular = muscular_comfort(
+            human,
+            &body,
+            &plan.human_joints,
+            &hand_wrench(&grip, &tool, &load),
+        );
+        let muscular = muscular.unwrap();
+        assert!(muscular.is_feasible());
+        assert!((muscular.comfort - plan.muscular).abs() < 1e-9);
+    }
+
+    /// The comfort planner answers every operation with a stable grasp; where the random planner
+    /// finds an answer too (it may not within its draws), the comfort planner's is better.
+    #[test]
+    fn comfort_planner_is_feasible_stable_and_beats_random_on_every_operation() {
+        let settings = small();
+        let bench = Bench::new(&settings).unwrap();
+        for family in FAMILIES {
+            let (object, operations) = family_operations(&settings, family).unwrap();
+            let scene = bench.scene(&object).unwrap();
+            let grasps = bench.grasps_for(&settings, &object, &operations).unwrap();
+            let mut planned = 0;
+            for (i, (op, grasp)) in operations.iter().zip(&grasps).enumerate() {
+                let Some(candidate) = grasp else { continue };
+                let run = |planner| {
+                    let q = query(op, candidate, settings.weights, planner);
+                    let mut rng = ChaCha8Rng::seed_from_u64(i as u64);
+                    let plan = plan_comfort(&scene, &q, &settings.search, &mut rng);
+                    if let Ok(plan) = &plan {
+                        assert_feasible(&scene, &q, plan);
+                    }
+                    plan
+                };
+                let best = run(ComfortPlannerKind::Comfort).unwrap();
+                let Ok(random) = run(ComfortPlannerKind::Random) else {
+                    continue;
+                };
+                assert!(
+                    best.comfort > random.comfort,
+                    "{family} {i}: comfort {} <= random {}",
+                    best.comfort,
+                    random.comfort
+                );
+                planned += 1;
+            }
+            assert!(planned > 0, "{family}: no operation had a stable grasp");
+        }
+    }
+
+    #[test]
+    fn single_term_planners_win_their_own_term() {
+        let settings = small();
+        let bench = Bench::new(&settings).unwrap();
+        let (object, operations) = family_operations(&settings, "drilling").unwrap();
+        let scene = bench.scene(&object).unwrap();
+        let grasps = bench.grasps_for(&settings, &object, &operations).unwrap();
+        let (op, candidate) = (&operations[0], grasps[0].as_ref().unwrap());
+        let run = |planner| {
+            let q = query(op, candidate, settings.weights, planner);
+            let mut rng = ChaCha8Rng::seed_from_u64(3);
+            plan_comfort(&scene, &q, &settings.search, &mut rng).unwrap()
+        };
+        let (muscular, peripersonal) = (
+            run(ComfortPlannerKind::Muscular),
+            run(ComfortPlannerKind::Peripersonal),
+        );
+        assert!(muscular.muscular > peripersonal.muscular);
+        assert!(peripersonal.peripersonal > muscular.peripersonal);
+    }
+
+    #[test]
+    fn bad_requests_get_clear_errors() {
+        let settings = Settings {
+            operations: 1,
+            ..Settings::default()
+        };
+        let bench = Bench::new(&settings).unwrap();
+        let (object, operations) = family_operations(&settings, "drilling").unwrap();
+        let grasps = bench.grasps_for(&settings, &object, &operations).unwrap();
+        let candidate = grasps[0].as_ref().unwrap();
+        let scene = bench.scene(&object).unwrap();
+        let mut rng = ChaCha8Rng::seed_from_u64(1);
+        let nan = ComfortWeights {
+            muscular: f64::NAN,
+            peripersonal: 1.0,
+        };
+        let q = query(&operations[0], candidate, nan, ComfortPlannerKind::Comfort);
+        let error = plan_comfort(&scene, &q, &settings.search, &mut rng).unwrap_err();
+        assert!(matches!(error, ComfortError::Invalid { .. }), "{error}");
+        // A 1.2 m person who must stay 1.6-2.0 m in front of Baxter cannot reach the board.
+        let far = Person {
+            height: 1.2,
+            mass: 30.0,
+            area_min: nalgebra::Point3::new(1.6, -0.5, -0.92),
+            area_max: nalgebra::Point3::new(2.0, 0.5, -0.92),
+            ..Person::average()
+        };
+        let human = HumanArm::new(
+            &far,
+            &HumanModelSettings::bundled().unwrap(),
+            &HumanStrength::bundled().unwrap(),
+        )
+        .unwrap();
+        let scene = ComfortScene::new(
+            &bench.model,
+            &bench.allowed,
+            human,
+            &object,
+            GripLimits::thesis(),
+            CheckOptions::default(),
+        )
+        .unwrap();
+        let quick = ComfortSettings {
+            attempts: 50,
+            random_attempts: 50,
+            ..ComfortSettings::default()
+        };
+        let q = query(
+            &operations[0],
+            candidate,
+            settings.weights,
+            ComfortPlannerKind::Comfort,
+        );
+        let error = plan_comfort(&scene, &q, &quick, &mut rng).unwrap_err();
+        assert!(matches!(error, ComfortError::Infeasible(_)), "{error}");
+        assert!(error.to_string().contains("1.20 m"));
+    }
+
+    #[test]
+    fn curve_svg_draws_both_lines_and_skips_gaps() {
+        let svg = curve_svg(&[Some((10.0, 2.0)), None, Some((20.0, 5.0))]);
+        assert_eq!(svg.matches("<polyline").count(), 2);
+        assert!(svg.contains("f3"));
+    }
+
+    #[test]
+    fn unknown_family_is_refused() {
+        assert!(family_operations(&Settings::default(), "sawing").is_err());
+    }
+}
