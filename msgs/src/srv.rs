@@ -169,7 +169,8 @@ ros_interface! {
     #[derive(Default)]
     pub struct OptimiseComfortRequest("fhrc_msgs", "srv", "OptimiseComfort_Request") {
         pub object: ObjectDescription,
-        pub operations: Vec<ModelledOperation>,
+        pub operation: ModelledOperation,
+        pub also_stable_for: Vec<ModelledOperation>,
         pub configuration: Configuration,
         pub person: Person,
         pub muscular_weight: f64,
@@ -195,10 +196,16 @@ ros_interface! {
         pub object_pose: Pose,
         pub configuration: Configuration,
         pub human_body_pose: Pose,
+        pub human_joint_names: Vec<String>,
         pub human_joint_positions: Vec<f64>,
+        pub tool_roll: f64,
         pub muscular_comfort: f64,
         pub peripersonal_comfort: f64,
         pub comfort: f64,
+        pub stable: bool,
+        pub stability_margin: f64,
+        pub evaluations: u32,
+        pub planning_time: f64,
     }
     consts {
         ERROR_NONE: u16 = 0,
