@@ -180,6 +180,11 @@ ros_interface! {
         pub configuration_index: u32,
         pub operation_indices: Vec<u32>,
         pub instruction: String,
+        pub comfort_optimised: bool,
+        pub muscular_comfort: f64,
+        pub peripersonal_comfort: f64,
+        pub human_body_pose: Pose,
+        pub human_joint_positions: Vec<f64>,
     }
 }
 

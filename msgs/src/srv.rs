@@ -95,6 +95,7 @@ ros_interface! {
         pub seed: u64,
         pub plan_motions: bool,
         pub optimise_comfort: bool,
+        pub person: Person,
         pub timeout: f64,
     }
     consts {

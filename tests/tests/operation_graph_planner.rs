@@ -30,6 +30,11 @@ struct Suite {
 
 impl Suite {
     fn start() -> Self {
+        Self::start_with(&[])
+    }
+
+    /// The planner's suite and `extra` nodes.
+    fn start_with(extra: &[&str]) -> Self {
         require_isolation();
         let turn = ONE_AT_A_TIME
             .lock()
@@ -44,6 +49,7 @@ impl Suite {
             "operation_graph_planner",
         ]
         .iter()
+        .chain(extra)
         .map(|n| NodeProcess::spawn(n, &[], domain, &env))
         .collect();
         nodes.iter().for_each(NodeProcess::wait_ready);
@@ -350,6 +356,55 @@ async fn bad_plan_requests_get_clear_errors_and_the_planner_keeps_serving() {
         reply.message,
         suite.output()
     );
+    planner.close().await;
+    suite.stop();
+}
+
+#[tokio::test(flavor = "multi_thread")]
+async fn comfort_moves_each_step_to_a_stable_pose_for_the_person() {
+    let suite = Suite::start_with(&["comfort_optimiser"]);
+    let core_task = task("drilling_grid", 0, "grid");
+    let modelled = model_task(&core_task, &OperationLibrary::thesis()).unwrap();
+    let planner = Planner::connect(suite.domain);
+    let request = |optimise_comfort| Request {
+        use_inline_task: true,
+        task: task_to_msg(&core_task, Default::default()),
+        sample_count: 300,
+        seed: 3,
+        optimise_comfort,
+        ..Default::default()
+    };
+    let plain = planner.plan(request(false)).await;
+    assert_valid_plan(&plain, &suite, &core_task.object, &modelled.operations);
+    let reply = planner.plan(request(true)).await;
+    assert_eq!(
+        reply.error_code,
+        Response::ERROR_NONE,
+        "{}\n{}",
+        reply.message,
+        suite.output()
+    );
+    let plan = &reply.plan;
+    assert_eq!(
+        plan.steps.len(),
+        plain.plan.steps.len(),
+        "comfort changes no grasp"
+    );
+    assert_stable(plan, &core_task.object, &modelled.operations);
+    assert!(
+        reply.message.contains("comfort optimised for"),
+        "{}",
+        reply.message
+    );
+    assert!(plan.layer_names.iter().any(|n| n == "comfort"));
+    let optimised: Vec<_> = plan.steps.iter().filter(|s| s.comfort_optimised).collect();
+    assert!(!optimised.is_empty(), "{}", reply.message);
+    for step in optimised {
+        let moved = &plan.configurations[step.configuration_index as usize];
+        assert!(moved.id.ends_with("-comfort"), "{}", moved.id);
+        assert!(step.muscular_comfort > 0.0 && step.peripersonal_comfort > 0.0);
+        assert_eq!(step.human_joint_positions.len(), 7);
+    }
     planner.close().await;
     suite.stop();
 }

@@ -5,7 +5,7 @@ use std::process::ExitCode;
 use clap::{Args, Subcommand, ValueEnum};
 use fhrc_core::experiments::conic_vs_ideal::{Settings, format_table, run};
 use fhrc_core::experiments::{
-    CollisionFilter, GraspMode, config_changes, containment_timing, regrasps,
+    CollisionFilter, GraspMode, comfort, config_changes, containment_timing, regrasps,
 };
 use fhrc_core::robot::RobotModel;
 use fhrc_core::robot::collision::AllowedCollisions;
@@ -24,6 +24,29 @@ pub enum ExperimentCommand {
     /// Thesis tables 6.2 and 6.3: naive vs containment-based stability tables, containment-graph
     /// and operation-graph build times.
     Containment(ContainmentArgs),
+    /// Thesis table 7.1: muscular and peripersonal comfort of the comfort, muscular, peripersonal
+    /// and random planners on 16 cuts on a circle and 9 drillings on a grid; figure 7.5 as SVG.
+    Comfort(ComfortArgs),
+}
+
+/// Options of `comfort`.
+#[derive(Debug, Args)]
+pub struct ComfortArgs {
+    /// Print the rows as JSON.
+    #[arg(long)]
+    json: bool,
+    /// Seed of every random choice.
+    #[arg(long, default_value_t = 7)]
+    seed: u64,
+    /// Operations per family (0: all 16 cuts and 9 drillings).
+    #[arg(long, default_value_t = 0)]
+    operations: usize,
+    /// Multi-start count of the comfort planners.
+    #[arg(long, default_value_t = 5)]
+    starts: usize,
+    /// Write figure 7.5 (muscular comfort along the circle, best and worst posture) to this SVG.
+    #[arg(long)]
+    svg: Option<PathBuf>,
 }
 
 /// Options of `regrasps`.
@@ -132,6 +155,7 @@ pub fn run_command(command: ExperimentCommand) -> Result<ExitCode, String> {
         ExperimentCommand::Regrasps(args) => regrasps(&args),
         ExperimentCommand::ConfigChanges(args) => config_changes(&args),
         ExperimentCommand::Containment(args) => containment(&args),
+        ExperimentCommand::Comfort(args) => comfort_table(&args),
     }
 }
 
@@ -205,6 +229,26 @@ fn containment(args: &ContainmentArgs) -> Result<ExitCode, String> {
     };
     let rows = containment_timing::run(&settings).map_err(|e| e.to_string())?;
     print_rows(args.json, &rows, || containment_timing::format_table(&rows))?;
+    Ok(ExitCode::SUCCESS)
+}
+
+fn comfort_table(args: &ComfortArgs) -> Result<ExitCode, String> {
+    let mut settings = comfort::Settings {
+        seed: args.seed,
+        operations: args.operations,
+        ..comfort::Settings::default()
+    };
+    settings.search.starts = args.starts;
+    let rows = comfort::run(&settings).map_err(|e| e.to_string())?;
+    print_rows(args.json, &rows, || comfort::format_table(&rows))?;
+    if let Some(path) = &args.svg {
+        let curve = comfort::comfort_curve(&settings).map_err(|e| e.to_string())?;
+        std::fs::write(path, comfort::curve_svg(&curve))
+            .map_err(|e| format!("cannot write {}: {e}", path.display()))?;
+        if !args.json {
+            println!("figure 7.5 written to {}", path.display());
+        }
+    }
     Ok(ExitCode::SUCCESS)
 }
 

@@ -78,6 +78,19 @@ pub struct PlanArgs {
     /// Seed of the planner's random choices.
     #[arg(long, default_value_t = 0)]
     pub seed: u64,
+    /// Move each step's configuration to the pose most comfortable for the person (needs the
+    /// comfort_optimiser node; thesis chapter 7).
+    #[arg(long)]
+    pub comfort: bool,
+    /// The person's height (m) for --comfort (with --mass; default: the optimiser's person).
+    #[arg(long, requires = "mass")]
+    pub height: Option<f64>,
+    /// The person's body mass (kg) for --comfort.
+    #[arg(long, requires = "height")]
+    pub mass: Option<f64>,
+    /// The person works with the left hand (--comfort).
+    #[arg(long)]
+    pub left_handed: bool,
     /// Write a picture of the plan here (SVG).
     #[arg(long)]
     pub svg: Option<PathBuf>,
@@ -159,7 +172,29 @@ fn request_options(plan: &PlanArgs) -> Request {
         sample_count: plan.samples,
         seed: plan.seed,
         timeout: plan.timeout,
+        optimise_comfort: plan.comfort,
+        person: person(plan),
         ..Default::default()
+    }
+}
+
+/// The person of `--height`, `--mass` and `--left-handed`, standing where the optimiser's default
+/// person stands; height and mass 0 (the optimiser's default person) without them.
+fn person(plan: &PlanArgs) -> fhrc_msgs::msg::Person {
+    let (Some(height), Some(mass)) = (plan.height, plan.mass) else {
+        return fhrc_msgs::msg::Person::default();
+    };
+    let average = fhrc_core::comfort::Person::average();
+    fhrc_msgs::msg::Person {
+        height,
+        mass,
+        handedness: if plan.left_handed {
+            fhrc_msgs::msg::Person::HAND_LEFT
+        } else {
+            fhrc_msgs::msg::Person::HAND_RIGHT
+        },
+        standing_area_min: fhrc_ros::convert::point_to_msg(&average.area_min),
+        standing_area_max: fhrc_ros::convert::point_to_msg(&average.area_max),
     }
 }
 
@@ -254,6 +289,13 @@ fn print_plan(reply: &Response) {
             step.operation_indices
         );
         println!("      {}", step.instruction);
+        if step.comfort_optimised {
+            let body = &step.human_body_pose.position;
+            println!(
+                "      comfort: muscular {:.2}, peripersonal {:.3} m; the person stands at ({:.2}, {:.2})",
+                step.muscular_comfort, step.peripersonal_comfort, body.x, body.y
+            );
+        }
     }
     for t in &plan.transitions {
         let from = if t.from_start {

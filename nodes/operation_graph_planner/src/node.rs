@@ -9,13 +9,14 @@ use std::time::{Duration, Instant};
 use fhrc_core::graph::{Candidate, ContactKeys, StableTable};
 use fhrc_core::robot::RobotModel;
 use fhrc_core::robot::collision::Environment;
-use fhrc_msgs::msg::{ModelledTask, PlanProgress};
+use fhrc_msgs::msg::{ManipulationPlan, ModelledTask, PlanProgress};
 use fhrc_msgs::srv::{
     CheckStabilityRequest, CheckStabilityResponse, GetTaskRequest, GetTaskResponse,
     OptimiseComfortRequest, OptimiseComfortResponse, PlanRegraspRequest, PlanRegraspResponse,
     PlanTaskRequest as Request, PlanTaskResponse as Response,
 };
 use fhrc_msgs::visualization_msgs::MarkerArray;
+use fhrc_ros::convert::{modelled_operation_to_msg, object_to_msg};
 use fhrc_ros::service::{CallError, CallOptions, call};
 use fhrc_ros::stability_client::{DEFAULT_MAX_ENTRIES, check_stability_batched};
 use fhrc_ros::startup::{NodeLog, StartError, entity_error, shutdown_signal};
@@ -23,6 +24,7 @@ use fhrc_ros::topics::{advertise, subscribe_with};
 use fhrc_ros::{NodeArgs, RosNode, config, names, qos, service};
 use ros2_client::{Client, Node, Publisher, Server, Subscription};
 
+use crate::comfort_steps;
 use crate::plan_msg::{PlanParts, PlannedTransition, plan_markers, plan_to_msg};
 use crate::planning::{Failure, PlanInput, Planning};
 use crate::settings::Settings;
@@ -244,21 +246,93 @@ impl<'a> PlanRun<'a> {
             from_start,
             layers: std::mem::take(&mut self.layers),
         };
-        let plan = plan_to_msg(&sequence, parts, self.planning.arms());
+        let mut plan = plan_to_msg(&sequence, parts, self.planning.arms());
+        let comfort = if request.optimise_comfort {
+            self.progress("comfort", 0.85, "optimising the person's comfort");
+            let note = self.optimise_comfort(&mut plan, &input, request).await?;
+            self.layer("comfort");
+            for (name, time) in self.layers.drain(..) {
+                plan.layer_names.push(name);
+                plan.layer_times.push(time);
+            }
+            note
+        } else {
+            String::new()
+        };
         self.progress("done", 1.0, "planned");
         let message = format!(
-            "{} configurations, {} regrasps, {} configuration changes for {} operations{}",
+            "{} configurations, {} regrasps, {} configuration changes for {} operations{}{}",
             sequence.steps.len(),
             sequence.regrasps,
             sequence.configuration_changes,
             input.operations.len(),
-            notes
+            notes,
+            comfort
         );
         Ok(Response {
             error_code: Response::ERROR_NONE,
             message,
             plan,
         })
+    }
+
+    /// Every step's configuration moved for the person's comfort (see [`comfort_steps`]); a step
+    /// the optimiser cannot improve keeps its configuration and is named in the returned note.
+    async fn optimise_comfort(
+        &self,
+        plan: &mut ManipulationPlan,
+        input: &PlanInput,
+        request: &Request,
+    ) -> Result<String, Failure> {
+        let object = object_to_msg(&input.object);
+        let operations: Vec<_> = input
+            .operations
+            .iter()
+            .map(modelled_operation_to_msg)
+            .collect();
+        let options = CallOptions {
+            attempt_timeout: Duration::from_secs(60),
+            attempts: 1,
+            ..CallOptions::default()
+        };
+        let (mut optimised, mut kept) = (0, Vec::new());
+        for k in 0..plan.steps.len() {
+            let step = comfort_steps::step_request(
+                plan,
+                k,
+                &object,
+                &operations,
+                &request.person,
+                request.seed,
+            );
+            let Ok(step_request) = step.map_err(|note| kept.push(note)) else {
+                continue;
+            };
+            let reply = call(self.node, &self.endpoints.comfort, step_request, options)
+                .await
+                .map_err(|e| unavailable(names::OPTIMISE_COMFORT, "comfort_optimiser", &e))?;
+            match reply.error_code {
+                OptimiseComfortResponse::ERROR_NONE => {
+                    comfort_steps::apply(plan, k, reply);
+                    optimised += 1;
+                }
+                OptimiseComfortResponse::ERROR_BAD_REQUEST => {
+                    return Err((
+                        Response::ERROR_BAD_REQUEST,
+                        format!("optimise_comfort, step {}: {}", k + 1, reply.message),
+                    ));
+                }
+                _ => kept.push(format!("step {}: {}", k + 1, reply.message)),
+            }
+        }
+        let mut note = format!(
+            "; comfort optimised for {optimised} of {} steps",
+            plan.steps.len()
+        );
+        if !kept.is_empty() {
+            note += &format!(" (kept: {})", kept.join("; "));
+        }
+        Ok(note)
     }
 
     async fn fetch_task(&self, id: &str) -> Option<ModelledTask> {
@@ -310,8 +384,11 @@ impl<'a> PlanRun<'a> {
                 ),
             ));
         }
-        if request.plan_motions || request.optimise_comfort {
-            return Err((Response::ERROR_SERVICE_UNAVAILABLE, "motion planning and comfort optimisation through the plan service are not implemented yet".into()));
+        if request.plan_motions {
+            return Err((
+                Response::ERROR_SERVICE_UNAVAILABLE,
+                "motion planning through the plan service is not implemented yet".into(),
+            ));
         }
         Ok(())
     }
@@ -350,7 +427,7 @@ impl<'a> PlanRun<'a> {
             options,
         )
         .await
-        .map_err(|e| unavailable(names::CHECK_STABILITY, &e))?;
+        .map_err(|e| unavailable(names::CHECK_STABILITY, "stability_service", &e))?;
         if reply.error_code != CheckStabilityResponse::ERROR_NONE {
             return Err((
                 Response::ERROR_INTERNAL,
@@ -413,10 +490,10 @@ fn notes<T>(planned: &crate::planning::Planned<T>) -> String {
     notes
 }
 
-fn unavailable(service: &str, error: &CallError) -> Failure {
+fn unavailable(service: &str, node: &str, error: &CallError) -> Failure {
     (
         Response::ERROR_SERVICE_UNAVAILABLE,
-        format!("{service} (stability_service) did not answer: {error}"),
+        format!("{service} ({node}) did not answer: {error}"),
     )
 }
 

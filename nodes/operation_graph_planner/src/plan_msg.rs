@@ -70,6 +70,7 @@ pub fn plan_to_msg(
                 step.operations.clone(),
                 k + 1 == steps.len(),
             ),
+            ..Default::default()
         });
     }
     let mut planned = parts.transitions.into_iter();

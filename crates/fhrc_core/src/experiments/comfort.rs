@@ -19,11 +19,11 @@ use super::error::ExperimentError;
 use crate::comfort::{
     BodyPose, ComfortError, ComfortPlan, ComfortPlannerKind, ComfortQuery, ComfortScene,
     ComfortSettings, ComfortWeights, HeldGrasps, HumanArm, HumanModelSettings, HumanStrength,
-    Person, ToolLoad, hand_wrench, muscular_comfort,
+    Person, ToolLoad, hand_wrench, human_ik_settings, muscular_comfort,
 };
 use crate::graph::{ArmContact, Candidate, GraspCandidateSettings, grasp_candidates};
 use crate::robot::collision::AllowedCollisions;
-use crate::robot::{ARM_DOF, RobotModel};
+use crate::robot::{ARM_DOF, IkSettings, IkSolver, RobotModel};
 use crate::stability::{
     CheckOptions, GraspConfiguration, GripLimits, GripperState, Side, check_grasp,
 };
@@ -449,7 +449,7 @@ pub fn format_table(rows: &[Row]) -> String {
         "planner",
         "ops",
         "musc",
-        "perip cm",
+        "perip m",
         "musc norm",
         "perip norm",
         "thesis m/p",
@@ -482,8 +482,13 @@ pub fn format_table(rows: &[Row]) -> String {
 
 /// Figure 7.5: for each cut of the circle, the muscular comfort of the best and the worst of the
 /// person's arm postures (inverse kinematics solutions) with the person, the robot and the board
-/// fixed where the comfort planner put them for the first cut. `None` where no posture reaches.
+/// fixed where the comfort planner put them for the first cut (every cut of the circle, whatever
+/// `settings.operations`). `None` where no posture reaches.
 pub fn comfort_curve(settings: &Settings) -> Result<Vec<Option<(f64, f64)>>, ExperimentError> {
+    let settings = &Settings {
+        operations: 0,
+        ..settings.clone()
+    };
     let bench = Bench::new(settings)?;
     let (object, operations) = family_operations(settings, "cutting")?;
     let scene = bench.scene(&object)?;
@@ -521,7 +526,14 @@ fn curve_point(
         tool_mass: tool_spec.mass,
     };
     let hand = hand_wrench(&grip, &tool, &load);
-    let Ok(solutions) = human.ik().solve_many(&target, 60, rng) else {
+    let solver = IkSolver::new(
+        human.chain().clone(),
+        IkSettings {
+            max_attempts: 400,
+            ..human_ik_settings()
+        },
+    );
+    let Ok(solutions) = solver.solve_many(&target, 60, rng) else {
         return Ok(None);
     };
     let comforts: Vec<f64> = solutions
