@@ -4,11 +4,13 @@
 //! every random procedure takes an explicit RNG or seed. Modules follow the thesis:
 //! [`task`] (chapter 3 and section 4.1: forceful operations, the conic model, task patterns),
 //! [`robot`] (section 3.2: the URDF robot model, kinematics, inverse kinematics, gravity, collision),
-//! [`comfort`] (chapter 7: the person's muscular and peripersonal-space comfort, the comfort planners).
+//! [`comfort`] (chapter 7: the person's muscular and peripersonal-space comfort, the comfort planners),
+//! [`regrasp`] (sections 5.2.2-5.2.4, Algorithm 1's MotionPlan: RRT-Connect, closed-chain motion, timing).
 
 pub mod comfort;
 pub mod experiments;
 pub mod graph;
+pub mod regrasp;
 pub mod robot;
 pub mod stability;
 pub mod task;

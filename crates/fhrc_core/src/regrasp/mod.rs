@@ -1,0 +1,57 @@
+//! In-air regrasp motion planning (thesis §5.2.2–5.2.4, Algorithm 1): MotionPlan, the motion
+//! within one grasp manifold.
+//!
+//! - [`rrt_connect`]: RRT-Connect (BiRRT) in the joint space of one arm or both, generic over a
+//!   validity closure, bounded in iterations and time.
+//! - [`motion_is_valid`], [`path_is_valid`]: straight motions checked by edge subdivision;
+//!   [`shortcut`] and [`simplify`] shorten and smooth a path.
+//! - [`time_parameterise`]: trapezoidal profiles synchronised across the joints within the
+//!   velocity and acceleration limits, sampled for a 100 Hz follower, stopping at each waypoint;
+//!   [`time_parameterise_smooth`] for dense paths on a smooth curve, without stops.
+//! - [`object_pose_path`] and [`follow_object_path`]: closed-chain motion of an object held by
+//!   both grippers, followed by bimanual IK; [`GravityHold`] keeps it stable under gravity.
+//! - [`BaxterScene`], [`plan_arm_motion`], [`plan_bimanual_motion`], [`plan_object_motion`]: the
+//!   above for Baxter, searched against padded obstacles ([`padded_environment`],
+//!   [`BaxterScene::with_search_checker`]) and the timed trajectory verified against the exact ones.
+//! - [`validate_trajectory`]: an independent checker of the planner's trajectories.
+//!
+//! Every random procedure takes an explicit RNG.
+
+mod baxter_scene;
+mod closed_chain;
+mod error;
+mod gravity_hold;
+mod joint_path;
+mod motion_plan;
+mod rrt_connect;
+mod shortcut;
+mod smooth_timing;
+mod time_parameterisation;
+mod validate_trajectory;
+
+#[cfg(test)]
+mod baxter_tests;
+
+pub use baxter_scene::{
+    BaxterScene, BimanualConfiguration, ObjectPlacement, concat, padded_environment, side_of, split,
+};
+pub use closed_chain::{ClosedChainSettings, follow_object_path, object_pose_path};
+pub use error::RegraspError;
+pub use gravity_hold::GravityHold;
+pub use joint_path::{
+    JointPath, densify, distance, interpolate, max_joint_step, motion_is_valid, path_is_valid,
+    path_length, subdivisions,
+};
+pub use motion_plan::{
+    ArmMotion, JointSpace, MotionSettings, ObjectMotion, PlannedMotion, plan_arm_motion,
+    plan_bimanual_motion, plan_joint_motion, plan_object_motion,
+};
+pub use rrt_connect::{JointBounds, RrtPath, RrtSettings, rrt_connect};
+pub use shortcut::{ShortcutSettings, shortcut, simplify};
+pub use smooth_timing::time_parameterise_smooth;
+pub use time_parameterisation::{
+    DEFAULT_ACCELERATION_LIMIT, JointTrajectory, TimingSettings, TrajectoryPoint, time_parameterise,
+};
+pub use validate_trajectory::{
+    HeldObjectCheck, TrajectorySpec, TrajectoryViolation, ValidationSettings, validate_trajectory,
+};
