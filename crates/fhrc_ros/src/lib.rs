@@ -1,5 +1,6 @@
 //! The ROS 2 glue shared by every fhrc node (ros2-client over RustDDS).
 //!
+//! - [`bag`]: recording and playing rosbag2 (MCAP) bags with the messages' bytes untouched;
 //! - [`startup`]: command-line arguments, one Context per node, discovery range, clean shutdown;
 //! - [`qos`]: the QoS profiles, set explicitly on both ends;
 //! - [`service`]: service servers and clients with timeouts and retries;
@@ -9,6 +10,7 @@
 //! - [`names`]: the topic, service and action names of the ROS graph;
 //! - [`convert`]: `fhrc_msgs` <-> `fhrc_core` conversions, with errors that name the field.
 
+pub mod bag;
 pub mod config;
 pub mod convert;
 pub mod names;

@@ -1,5 +1,7 @@
 //! `fhrc`: the command-line tool for people. `fhrc task publish`, `fhrc task list`,
-//! `fhrc task patterns`, `fhrc plan`, `fhrc robot fk|ik`, `fhrc experiment ...`.
+//! `fhrc task patterns`, `fhrc plan`, `fhrc robot fk|ik`, `fhrc experiment ...`,
+//! `fhrc bag record|play|info`.
+mod bag;
 mod check_stability;
 mod commands;
 mod experiment;
@@ -34,6 +36,9 @@ enum Command {
     /// The thesis' experiments.
     #[command(subcommand)]
     Experiment(experiment::ExperimentCommand),
+    /// Record and play rosbag2 (MCAP) bags.
+    #[command(subcommand)]
+    Bag(bag::BagCommand),
     /// Offline stability verdicts for the cases of a JSON file, one JSON line each (no ROS graph).
     CheckStability {
         /// The cases (format: README, "Checking stability offline").
@@ -107,6 +112,7 @@ async fn main() -> std::process::ExitCode {
         Command::Robot(command) => robot::run(command),
         Command::Plan(args) => plan::run(&cli.node, &args).await,
         Command::Experiment(command) => experiment::run_command(command),
+        Command::Bag(command) => bag::run(&cli.node, command).await,
         Command::CheckStability { cases, urdf } => check_stability::run(&cases, urdf.as_deref()),
     };
     match result {
