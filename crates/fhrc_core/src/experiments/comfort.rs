@@ -756,6 +756,43 @@ mod tests {
     }
 
     #[test]
+    fn a_left_handed_person_gets_a_feasible_answer() {
+        let settings = small();
+        let bench = Bench::new(&settings).unwrap();
+        let (object, operations) = family_operations(&settings, "drilling").unwrap();
+        let grasps = bench.grasps_for(&settings, &object, &operations).unwrap();
+        let left = Person {
+            hand: crate::comfort::Hand::Left,
+            ..Person::average()
+        };
+        let human = HumanArm::new(
+            &left,
+            &HumanModelSettings::bundled().unwrap(),
+            &HumanStrength::bundled().unwrap(),
+        )
+        .unwrap();
+        let scene = ComfortScene::new(
+            &bench.model,
+            &bench.allowed,
+            human,
+            &object,
+            GripLimits::thesis(),
+            CheckOptions::default(),
+        )
+        .unwrap();
+        let candidate = grasps[0].as_ref().unwrap();
+        let q = query(
+            &operations[0],
+            candidate,
+            settings.weights,
+            ComfortPlannerKind::Comfort,
+        );
+        let mut rng = ChaCha8Rng::seed_from_u64(2);
+        let plan = plan_comfort(&scene, &q, &settings.search, &mut rng).unwrap();
+        assert_feasible(&scene, &q, &plan);
+    }
+
+    #[test]
     fn single_term_planners_win_their_own_term() {
         let settings = small();
         let bench = Bench::new(&settings).unwrap();
