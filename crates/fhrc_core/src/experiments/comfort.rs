@@ -481,9 +481,10 @@ pub fn format_table(rows: &[Row]) -> String {
 }
 
 /// Figure 7.5: for each cut of the circle, the muscular comfort of the best and the worst of the
-/// person's arm postures (inverse kinematics solutions) with the person, the robot and the board
-/// fixed where the comfort planner put them for the first cut (every cut of the circle, whatever
-/// `settings.operations`). `None` where no posture reaches.
+/// person's arm postures (inverse kinematics solutions) with the robot and the board fixed where
+/// the comfort planner put them for the first cut and the person fixed where they reach the most
+/// cuts ([`bodies_around`] that place); every cut of the circle, whatever `settings.operations`.
+/// `None` where no posture reaches.
 pub fn comfort_curve(settings: &Settings) -> Result<Vec<Option<(f64, f64)>>, ExperimentError> {
     let settings = &Settings {
         operations: 0,
@@ -503,10 +504,54 @@ pub fn comfort_curve(settings: &Settings) -> Result<Vec<Option<(f64, f64)>>, Exp
     let q = query(op, candidate, settings.weights, ComfortPlannerKind::Comfort);
     let plan = crate::comfort::plan_comfort(&scene, &q, &settings.search, &mut rng)
         .map_err(comfort_error)?;
+    let centre = plan.object_pose * op.operation.pose.translation.vector;
+    let mut best = (0, plan.body);
+    for body in bodies_around(&bench.human, &plan.body, &centre.into()) {
+        let reached = operations
+            .iter()
+            .map(|op| curve_point(&bench.human, &plan.object_pose, &body, op, 8, &mut rng))
+            .collect::<Result<Vec<_>, _>>()?
+            .iter()
+            .flatten()
+            .count();
+        if reached > best.0 {
+            best = (reached, body);
+        }
+    }
     operations
         .iter()
-        .map(|op| curve_point(&bench.human, &plan.object_pose, &plan.body, op, &mut rng))
+        .map(|op| curve_point(&bench.human, &plan.object_pose, &best.1, op, 60, &mut rng))
         .collect()
+}
+
+/// Where the person may stand for the whole circle: the comfort planner's place for the first cut
+/// turned about the vertical through that cut by multiples of 30 degrees, at 0.9, 1 and 1.1 times
+/// its distance, facing the same way relative to the circle, inside the standing area.
+fn bodies_around(
+    human: &HumanArm,
+    body: &BodyPose,
+    pivot: &nalgebra::Point3<f64>,
+) -> Vec<BodyPose> {
+    let person = human.person();
+    let (dx, dy) = (body.x - pivot.x, body.y - pivot.y);
+    let mut bodies = Vec::new();
+    for k in 0..12 {
+        let turn = f64::from(k) * std::f64::consts::PI / 6.0;
+        for scale in [0.9, 1.0, 1.1] {
+            let (sin, cos) = turn.sin_cos();
+            let candidate = BodyPose {
+                x: pivot.x + scale * (cos * dx - sin * dy),
+                y: pivot.y + scale * (sin * dx + cos * dy),
+                yaw: body.yaw + turn,
+            };
+            let inside = (person.area_min.x..=person.area_max.x).contains(&candidate.x)
+                && (person.area_min.y..=person.area_max.y).contains(&candidate.y);
+            if inside {
+                bodies.push(candidate);
+            }
+        }
+    }
+    bodies
 }
 
 fn curve_point(
@@ -514,6 +559,7 @@ fn curve_point(
     object_pose: &nalgebra::Isometry3<f64>,
     body: &BodyPose,
     op: &ModelledOperation,
+    postures: usize,
     rng: &mut ChaCha8Rng,
 ) -> Result<Option<(f64, f64)>, ExperimentError> {
     let tool_spec = human.settings().tools.for_kind(op.operation.kind);
@@ -533,7 +579,7 @@ fn curve_point(
             ..human_ik_settings()
         },
     );
-    let Ok(solutions) = solver.solve_many(&target, 60, rng) else {
+    let Ok(solutions) = solver.solve_many(&target, postures, rng) else {
         return Ok(None);
     };
     let comforts: Vec<f64> = solutions
