@@ -30,7 +30,9 @@ pub use human::{
     Tools, human_arm_urdf, human_ik_settings,
 };
 pub use muscular::{Muscular, ToolLoad, hand_wrench, muscular_comfort};
-pub use peripersonal::{minimum_distance, nearest_distance, peripersonal_comfort, spread_along};
+pub use peripersonal::{
+    minimum_distance, nearest_distance, peripersonal_comfort, spread_along, weighted_mean_distance,
+};
 pub use planner::{
     ComfortPlan, ComfortPlannerKind, ComfortQuery, ComfortSettings, ComfortWeights, HeldGrasps,
     StartConfiguration, plan_comfort,

@@ -19,16 +19,22 @@ pub fn nearest_distance(p: &Point3<f64>, robot: &[Point3<f64>]) -> f64 {
 /// # Complexity
 /// O(|Ph| |Pr|).
 pub fn peripersonal_comfort(person: &[Point3<f64>], robot: &[Point3<f64>]) -> f64 {
-    if person.is_empty() || robot.is_empty() {
+    if robot.is_empty() {
         return 0.0;
     }
     let distances: Vec<f64> = person.iter().map(|p| nearest_distance(p, robot)).collect();
+    weighted_mean_distance(&distances)
+}
+
+/// Eq. 7.13-7.14 from each person point's distance to the nearest robot point (0 for none, or
+/// when every distance is zero).
+pub fn weighted_mean_distance(distances: &[f64]) -> f64 {
     let total: f64 = distances.iter().sum();
-    if total <= 0.0 {
+    if distances.is_empty() || total <= 0.0 {
         return 0.0;
     }
     let weighted: f64 = distances.iter().map(|d| (1.0 - d / total) * d).sum();
-    weighted / person.len() as f64
+    weighted / distances.len() as f64
 }
 
 /// The smallest distance between the two sets (Eq. 7.11), `INFINITY` if either is empty.

@@ -20,7 +20,7 @@ use serde::{Deserialize, Serialize};
 use super::error::{ComfortError, require_finite};
 use super::human::{BodyPose, HUMAN_ARM_DOF};
 use super::muscular::{Muscular, ToolLoad, hand_wrench, muscular_comfort};
-use super::peripersonal::{minimum_distance, peripersonal_comfort};
+use super::peripersonal::{nearest_distance, weighted_mean_distance};
 use super::scene::ComfortScene;
 use crate::robot::ARM_DOF;
 use crate::stability::{GraspConfiguration, GripperState, Side, Verdict, check_grasp};
@@ -276,6 +276,10 @@ struct Candidate {
     muscular: Muscular,
     peripersonal_m: f64,
     score: f64,
+    /// The person's points off the hand (for the object clearance), in `base`.
+    body_points: Vec<Point3<f64>>,
+    /// The smallest distance from the person to the robot (Eq. 7.11).
+    robot_distance: f64,
 }
 
 /// Plans one operation (thesis Eq. 7.1 with Eq. 7.3, or the random baseline).
@@ -399,9 +403,11 @@ impl<'a> Search<'a> {
         joints: Vec<(Side, [f64; ARM_DOF])>,
         muscular: Muscular,
     ) -> Result<Candidate, ComfortError> {
-        let (person, _) = self.scene.person_points(&posture.body, &posture.q)?;
+        let (mut person, hand_points) = self.scene.person_points(&posture.body, &posture.q)?;
         let robot = self.robot_points(&joints)?;
-        let peripersonal_m = peripersonal_comfort(&person, &robot);
+        let distances: Vec<f64> = person.iter().map(|p| nearest_distance(p, &robot)).collect();
+        let peripersonal_m = weighted_mean_distance(&distances);
+        person.truncate(person.len() - hand_points);
         Ok(Candidate {
             posture,
             object_pose,
@@ -409,6 +415,8 @@ impl<'a> Search<'a> {
             score: self.score(muscular.comfort, peripersonal_m),
             muscular,
             peripersonal_m,
+            body_points: person,
+            robot_distance: distances.iter().copied().fold(f64::INFINITY, f64::min),
         })
     }
 
@@ -456,24 +464,21 @@ impl<'a> Search<'a> {
 
     /// The expensive constraints: clearances, collisions and the stability of the grasp.
     fn is_feasible(&self, candidate: &Candidate) -> Result<bool, ComfortError> {
-        Ok(self.keeps_clear(candidate)?
+        Ok(self.keeps_clear(candidate)
             && self.is_collision_free(candidate)?
             && self.verdict(candidate)?.is_stable())
     }
 
-    fn keeps_clear(&self, candidate: &Candidate) -> Result<bool, ComfortError> {
+    fn keeps_clear(&self, candidate: &Candidate) -> bool {
         let clearance = self.scene.human.settings().min_clearance;
-        let posture = &candidate.posture;
-        let (person, hand_points) = self.scene.person_points(&posture.body, &posture.q)?;
-        let robot = self.robot_points(&candidate.joints)?;
-        if minimum_distance(&person, &robot) < clearance {
-            return Ok(false);
+        if candidate.robot_distance < clearance {
+            return false;
         }
         let to_object = candidate.object_pose.inverse();
-        let body = &person[..person.len() - hand_points];
-        Ok(body
+        candidate
+            .body_points
             .iter()
-            .all(|p| self.scene.shape.signed_distance(&(to_object * p)) >= clearance))
+            .all(|p| self.scene.shape.signed_distance(&(to_object * p)) >= clearance)
     }
 
     fn is_collision_free(&self, candidate: &Candidate) -> Result<bool, ComfortError> {
