@@ -13,7 +13,7 @@ from launch.substitutions import LaunchConfiguration
 
 ROOT = os.path.abspath(os.path.join(os.path.dirname(__file__), ".."))
 BIN = os.path.join(ROOT, "target", "release")
-NODES = ["task_intake", "stability_service", "comfort_optimiser", "operation_graph_planner", "sim_baxter"]
+NODES = ["task_intake", "stability_service", "comfort_optimiser", "regrasp_planner", "operation_graph_planner", "sim_baxter"]
 
 
 def generate_launch_description():

@@ -161,6 +161,10 @@ ros_interface! {
         ERROR_NO_INTERSECTION: u16 = 3,
         ERROR_MOTION_FAILED: u16 = 4,
         ERROR_TIMEOUT: u16 = 5,
+        ERROR_START_INVALID: u16 = 6,
+        ERROR_GOAL_INVALID: u16 = 7,
+        ERROR_UNKNOWN_GRASP: u16 = 8,
+        ERROR_UNREACHABLE: u16 = 9,
         ERROR_INTERNAL: u16 = 99,
     }
 }

@@ -78,6 +78,24 @@ pub enum RegraspError {
         /// The larger of the two grippers' position errors, m.
         error: f64,
     },
+    /// PlanRegrasp: the grasp graph has no sequence from the start grasp to the goal grasp (left,
+    /// or left after removing failing links).
+    #[error("no grasp sequence from the start grasp to the goal grasp")]
+    NoGraspSequence,
+    /// PlanRegrasp: every attempt's Connect failed (Algorithm 1, line 6).
+    #[error("no regrasp in {attempts} attempts: {reason}")]
+    NoRegrasp {
+        /// Attempts spent.
+        attempts: usize,
+        /// The last failure.
+        reason: String,
+    },
+    /// PlanRegrasp: the time budget ran out.
+    #[error("no regrasp within the {budget:?} budget")]
+    Timeout {
+        /// The budget.
+        budget: Duration,
+    },
     /// A path or configuration was empty, or not finite.
     #[error("{what}: {reason}")]
     BadInput {

@@ -14,16 +14,24 @@
 //!   above for Baxter, searched against padded obstacles ([`padded_environment`],
 //!   [`BaxterScene::with_search_checker`]) and the timed trajectory verified against the exact ones.
 //! - [`validate_trajectory`]: an independent checker of the planner's trajectories.
+//! - [`GraspGraph`] (Fig. 5.6), [`sample_intersection`] (SampleIntersection), Connect and
+//!   [`plan_regrasp`] (PlanRegrasp): the whole regrasp of Algorithm 1 in [`RegraspScene`], from
+//!   one [`RegraspState`] to another, as one 14-joint trajectory with [`GripperEvent`]s.
 //!
 //! Every random procedure takes an explicit RNG.
 
 mod baxter_scene;
 mod closed_chain;
+mod connect;
 mod error;
+mod grasp_graph;
 mod gravity_hold;
 mod joint_path;
 mod motion_plan;
+mod plan_regrasp;
+mod regrasp_scene;
 mod rrt_connect;
+mod sample_intersection;
 mod shortcut;
 mod smooth_timing;
 mod time_parameterisation;
@@ -31,12 +39,16 @@ mod validate_trajectory;
 
 #[cfg(test)]
 mod baxter_tests;
+#[cfg(test)]
+mod regrasp_tests;
 
 pub use baxter_scene::{
     BaxterScene, BimanualConfiguration, ObjectPlacement, concat, padded_environment, side_of, split,
 };
 pub use closed_chain::{ClosedChainSettings, follow_object_path, object_pose_path};
+pub use connect::GripperAction;
 pub use error::RegraspError;
+pub use grasp_graph::{GraspGraph, GraspNode, SAME_PLACEMENT_TOLERANCE, same_placement};
 pub use gravity_hold::GravityHold;
 pub use joint_path::{
     JointPath, densify, distance, interpolate, max_joint_step, motion_is_valid, path_is_valid,
@@ -46,7 +58,13 @@ pub use motion_plan::{
     ArmMotion, JointSpace, MotionSettings, ObjectMotion, PlannedMotion, plan_arm_motion,
     plan_bimanual_motion, plan_joint_motion, plan_object_motion,
 };
+pub use plan_regrasp::{
+    GripperEvent, HeldGrasps, RegraspPhase, RegraspPlan, RegraspSettings, RegraspTimes,
+    plan_regrasp,
+};
+pub use regrasp_scene::{RegraspScene, RegraspState};
 pub use rrt_connect::{JointBounds, RrtPath, RrtSettings, rrt_connect};
+pub use sample_intersection::{IntersectionSettings, sample_intersection, sample_object_pose};
 pub use shortcut::{ShortcutSettings, shortcut, simplify};
 pub use smooth_timing::time_parameterise_smooth;
 pub use time_parameterisation::{

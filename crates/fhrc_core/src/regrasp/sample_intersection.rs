@@ -1,0 +1,288 @@
+//! SampleIntersection of thesis Algorithm 1 (§5.2.3): configurations in the intersection of a
+//! bimanual grasp manifold and one of its unimanual manifolds, where both grasps hold the object
+//! stable under gravity, found by sampling object poses in the robot's reachable space and solving
+//! bimanual IK for the bimanual grasp.
+
+use std::time::Instant;
+
+use nalgebra::{Isometry3, Point3, Translation3, Unit, UnitQuaternion, Vector3};
+use rand::{Rng, RngExt};
+use serde::{Deserialize, Serialize};
+
+use super::baxter_scene::{BaxterScene, concat, split};
+use super::error::{RegraspError, require_setting};
+use super::regrasp_scene::{RegraspScene, RegraspState};
+use crate::robot::BimanualGrasp;
+use crate::stability::Side;
+
+/// Settings of [`sample_intersection`]. Serde type with defaults; unknown keys are errors.
+#[derive(Debug, Clone, Copy, PartialEq, Serialize, Deserialize)]
+#[serde(default, deny_unknown_fields)]
+pub struct IntersectionSettings {
+    /// `k`, the configurations wanted (default 20, thesis §5.3).
+    pub samples: usize,
+    /// Object poses drawn at most per call (default 1000): the loop of Algorithm 1 is bounded.
+    pub max_draws: usize,
+    /// Largest offset of the kept gripper from where it is, per axis, m (default 0.15): the
+    /// reachable space sampled is around the current grasp.
+    pub translation_range: f64,
+    /// Largest rotation of a perturbed pose, rad (default 0.8).
+    pub rotation_range: f64,
+    /// Fraction of the draws that turn the object towards a pose with its centre of mass straight
+    /// below or above the kept gripper (default 0.5): the poses where one gripper holds a heavy
+    /// object (thesis Fig. 5.11 b, d).
+    pub balanced_fraction: f64,
+    /// Whether the object where it is is the first candidate (default true).
+    pub include_current: bool,
+}
+
+impl Default for IntersectionSettings {
+    fn default() -> Self {
+        Self {
+            samples: 20,
+            max_draws: 1000,
+            translation_range: 0.15,
+            rotation_range: 0.8,
+            balanced_fraction: 0.5,
+            include_current: true,
+        }
+    }
+}
+
+impl IntersectionSettings {
+    /// Checks the ranges (finite, >= 0), the fraction (in [0, 1]) and `samples >= 1`.
+    pub fn validate(&self) -> Result<(), RegraspError> {
+        let ok = |v: f64| v.is_finite() && v >= 0.0;
+        require_setting(self.samples >= 1, "samples", self.samples as f64, ">= 1")?;
+        require_setting(
+            ok(self.translation_range),
+            "translation_range",
+            self.translation_range,
+            ">= 0 m",
+        )?;
+        require_setting(
+            ok(self.rotation_range),
+            "rotation_range",
+            self.rotation_range,
+            ">= 0 rad",
+        )?;
+        let f = self.balanced_fraction;
+        require_setting(
+            (0.0..=1.0).contains(&f),
+            "balanced_fraction",
+            f,
+            "in [0, 1]",
+        )
+    }
+}
+
+/// An object pose near `current` (Algorithm 1, SampleIntersection line 4) for an object held by a
+/// gripper at `kept` (its pose in the object frame) with its centre of mass at `centre_of_mass`
+/// (object frame): either the kept gripper moved by up to `translation_range` per axis and the
+/// object turned randomly by up to `rotation_range`, or, with probability `balanced_fraction`, the
+/// centre of mass moved by up to `translation_range` per axis and the object turned about it part
+/// or all of the way to where it is straight below or above the kept gripper (then about the
+/// vertical by up to `rotation_range`).
+pub fn sample_object_pose(
+    current: &Isometry3<f64>,
+    kept: &Isometry3<f64>,
+    centre_of_mass: &Point3<f64>,
+    settings: &IntersectionSettings,
+    rng: &mut impl Rng,
+) -> Isometry3<f64> {
+    let gripper = current * kept;
+    let range = settings.translation_range;
+    let offset = Vector3::from_fn(|_, _| {
+        if range > 0.0 {
+            rng.random_range(-range..=range)
+        } else {
+            0.0
+        }
+    });
+    if rng.random_bool(settings.balanced_fraction) {
+        // Turned about its centre of mass, which moves by the offset.
+        let rotation =
+            balanced_rotation(current, kept, centre_of_mass, settings.rotation_range, rng);
+        let com = current * centre_of_mass;
+        let lever = rotation * centre_of_mass.coords;
+        return Isometry3::from_parts(Translation3::from(com.coords + offset - lever), rotation);
+    }
+    // The kept gripper moved by the offset: object = gripper' * kept^-1 with gripper' = (R, p).
+    let rotation = random_turn(settings.rotation_range, rng) * current.rotation;
+    let lever = rotation * kept.translation.vector;
+    Isometry3::from_parts(
+        Translation3::from(gripper.translation.vector + offset - lever),
+        rotation,
+    )
+}
+
+fn random_turn(range: f64, rng: &mut impl Rng) -> UnitQuaternion<f64> {
+    let axis = Vector3::from_fn(|_, _| rng.random_range(-1.0..=1.0));
+    match Unit::try_new(axis, 1e-6) {
+        Some(axis) if range > 0.0 => {
+            UnitQuaternion::from_axis_angle(&axis, rng.random_range(-range..=range))
+        }
+        _ => UnitQuaternion::identity(),
+    }
+}
+
+/// The object's rotation turned towards the one that puts the lever from the kept gripper to the
+/// centre of mass straight down or up (whichever is nearer): by a random fraction in [0.3, 1] of
+/// the least rotation that does, then by a random yaw within `range`.
+fn balanced_rotation(
+    current: &Isometry3<f64>,
+    kept: &Isometry3<f64>,
+    centre_of_mass: &Point3<f64>,
+    range: f64,
+    rng: &mut impl Rng,
+) -> UnitQuaternion<f64> {
+    let lever = current.rotation * (centre_of_mass.coords - kept.translation.vector);
+    let up = match lever.z.partial_cmp(&0.0) {
+        Some(std::cmp::Ordering::Greater) => true,
+        Some(std::cmp::Ordering::Less) => false,
+        _ => rng.random_bool(0.5),
+    };
+    let vertical = if up { Vector3::z() } else { -Vector3::z() };
+    let align = UnitQuaternion::rotation_between(&lever, &vertical)
+        .unwrap_or_else(UnitQuaternion::identity);
+    let part = UnitQuaternion::identity().slerp(&align, rng.random_range(0.3..=1.0));
+    let yaw = if range > 0.0 {
+        rng.random_range(-range..=range)
+    } else {
+        0.0
+    };
+    UnitQuaternion::from_axis_angle(&Vector3::z_axis(), yaw) * part * current.rotation
+}
+
+/// SampleIntersection (Algorithm 1, §5.2.3): up to `k = settings.samples` configurations where the
+/// bimanual `grasp` holds the object and the gripper of `kept` alone holds it stable under gravity
+/// ([`GravityHold`](super::GravityHold)), both arms collision-free with the object. The first
+/// candidate is the object where `near` has it, unless `include_current` is off (a light object
+/// is regrasped in place, thesis Fig. 5.11), then poses from [`sample_object_pose`]; IK is seeded with `near`'s joints, so the
+/// arm that holds the object in `near` keeps its joints when the pose is unchanged.
+///
+/// Stops early, with what it found, at `deadline`.
+///
+/// # Complexity
+/// At most `max_draws + 1` bimanual IK solves, collision checks and grasp LPs.
+pub fn sample_intersection(
+    scene: &RegraspScene,
+    grasp: &BimanualGrasp,
+    kept: Side,
+    near: &RegraspState,
+    settings: &IntersectionSettings,
+    deadline: Option<Instant>,
+    rng: &mut impl Rng,
+) -> Vec<RegraspState> {
+    let kept_grasp = match kept {
+        Side::Left => grasp.left,
+        Side::Right => grasp.right,
+    };
+    let com = scene.object().centre_of_mass;
+    let mut found = Vec::new();
+    let Ok(baxter) = scene.baxter_scene(&near.joints) else {
+        return found;
+    };
+    let first = usize::from(!settings.include_current);
+    for draw in first..=settings.max_draws {
+        if found.len() >= settings.samples || deadline.is_some_and(|d| Instant::now() >= d) {
+            break;
+        }
+        let pose = if draw == 0 {
+            near.object_pose
+        } else {
+            sample_object_pose(&near.object_pose, &kept_grasp, &com, settings, rng)
+        };
+        if let Some(state) = intersection_at(scene, &baxter, grasp, kept, near, &pose, rng) {
+            found.push(state);
+        }
+    }
+    found
+}
+
+/// The configuration holding `grasp` at `pose` by IK seeded with `near`, if collision-free and
+/// stable with `kept` alone.
+fn intersection_at(
+    scene: &RegraspScene,
+    baxter: &BaxterScene,
+    grasp: &BimanualGrasp,
+    kept: Side,
+    near: &RegraspState,
+    pose: &Isometry3<f64>,
+    rng: &mut impl Rng,
+) -> Option<RegraspState> {
+    let (left, right) = split(&near.joints);
+    let solution = scene
+        .ik()
+        .solve(pose, grasp, Some((&left, &right)), rng)
+        .ok()?;
+    let state = RegraspState {
+        object_pose: *pose,
+        joints: concat(&solution.left.q, &solution.right.q),
+        left: Some(grasp.left),
+        right: Some(grasp.right),
+    };
+    let valid =
+        baxter.bimanual_is_valid(&state.joints, Some(pose)) && scene.holds(baxter, &state, &[kept]);
+    valid.then_some(state)
+}
+
+#[cfg(test)]
+mod tests {
+    use rand::SeedableRng;
+    use rand_chacha::ChaCha8Rng;
+
+    use super::*;
+
+    #[test]
+    fn balanced_poses_turn_the_centre_of_mass_towards_under_or_over_the_kept_gripper() {
+        let settings = IntersectionSettings {
+            balanced_fraction: 1.0,
+            ..IntersectionSettings::default()
+        };
+        let current = Isometry3::translation(0.6, 0.0, 0.2);
+        let kept = Isometry3::translation(0.3, 0.0, 0.0);
+        let mut rng = ChaCha8Rng::seed_from_u64(1);
+        for _ in 0..50 {
+            let pose = sample_object_pose(&current, &kept, &Point3::origin(), &settings, &mut rng);
+            let gripper = (pose * kept).translation.vector;
+            let com = pose * Point3::origin();
+            let lever = com.coords - gripper;
+            // At least 30 % of the way from level (0.3 m horizontal) to straight below or above.
+            assert!(lever.xy().norm() < 0.3 * (0.3 * std::f64::consts::FRAC_PI_2).cos() + 1e-9);
+            assert!((lever.norm() - 0.3).abs() < 1e-9);
+            assert!((com.coords - current.translation.vector).amax() <= 0.15 + 1e-12);
+        }
+    }
+
+    #[test]
+    fn perturbed_poses_stay_within_the_ranges() {
+        let settings = IntersectionSettings {
+            balanced_fraction: 0.0,
+            ..IntersectionSettings::default()
+        };
+        let current = Isometry3::translation(0.6, 0.1, 0.2);
+        let kept = Isometry3::translation(0.0, 0.2, 0.0);
+        let mut rng = ChaCha8Rng::seed_from_u64(2);
+        for _ in 0..50 {
+            let pose = sample_object_pose(&current, &kept, &Point3::origin(), &settings, &mut rng);
+            assert!(pose.rotation.angle_to(&current.rotation) <= 0.8 + 1e-9);
+            let moved = (pose * kept).translation.vector - (current * kept).translation.vector;
+            assert!(moved.amax() <= 0.15 + 1e-12);
+        }
+    }
+
+    #[test]
+    fn bad_settings_are_refused() {
+        let settings = IntersectionSettings {
+            samples: 0,
+            ..IntersectionSettings::default()
+        };
+        assert!(settings.validate().is_err());
+        let settings = IntersectionSettings {
+            balanced_fraction: 2.0,
+            ..IntersectionSettings::default()
+        };
+        assert!(settings.validate().is_err());
+    }
+}
