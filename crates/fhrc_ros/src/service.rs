@@ -1,13 +1,57 @@
 //! Creating service servers and clients, and calling a service. A client waits for the service to match, allows a short grace
 //! period (the first request after a match can be lost against some peers, see the ros2-client
 //! notes), and retries a call that got no reply within its timeout.
+use std::sync::Arc;
 use std::time::Duration;
 
 use fhrc_msgs::RosInterface;
 use ros2_client::{Client, Message, Node, Server, ServiceMapping};
 
 use crate::qos;
-use crate::startup::{StartError, entity_error, ros_name};
+use crate::startup::{NodeLog, StartError, entity_error, ros_name, shutdown_signal};
+
+/// How a service node answers, for [`serve_blocking`].
+pub trait BlockingService<Req, Resp>: Send + Sync + 'static {
+    /// The reply to one request (bad input gets an error reply, never a panic).
+    fn answer(&self, request: &Req) -> Resp;
+    /// The reply when answering failed unexpectedly (`reason`: the panic).
+    fn internal_error(&self, reason: String) -> Resp;
+    /// The line logged for a reply.
+    fn describe(&self, response: &Resp) -> String;
+}
+
+/// Serves `server` until SIGINT/SIGTERM: one request at a time, each answered on a blocking
+/// thread so the node keeps spinning (discovery, other requests queue) while it computes.
+pub async fn serve_blocking<Req, Resp, S>(
+    server: &Server<Req, Resp>,
+    service: &Arc<S>,
+    log: &NodeLog,
+) where
+    Req: Message + Send + 'static,
+    Resp: Message + Send + 'static,
+    S: BlockingService<Req, Resp>,
+{
+    let shutdown = shutdown_signal();
+    tokio::pin!(shutdown);
+    loop {
+        tokio::select! {
+            () = &mut shutdown => return,
+            request = server.async_receive_request() => match request {
+                Ok((id, request)) => {
+                    let worker = Arc::clone(service);
+                    let response = tokio::task::spawn_blocking(move || worker.answer(&request))
+                        .await
+                        .unwrap_or_else(|e| service.internal_error(e.to_string()));
+                    log.info(&service.describe(&response));
+                    if let Err(e) = server.async_send_response(id, response).await {
+                        log.warn(&format!("could not answer: {e:?}"));
+                    }
+                }
+                Err(e) => log.warn(&format!("dropped a request that could not be read: {e:?}")),
+            },
+        }
+    }
+}
 
 /// Creates the server of service `name` (an absolute name such as `/fhrc/get_task`).
 pub fn create_server<Req, Resp>(

@@ -3,9 +3,8 @@
 use std::sync::Arc;
 
 use fhrc_msgs::srv::{OptimiseComfortRequest, OptimiseComfortResponse};
-use fhrc_ros::startup::{NodeLog, StartError, shutdown_signal};
+use fhrc_ros::startup::StartError;
 use fhrc_ros::{NodeArgs, RosNode, config, names, service};
-use ros2_client::Server;
 
 use crate::optimise::ComfortService;
 use crate::settings::Settings;
@@ -25,47 +24,27 @@ pub async fn run(args: &NodeArgs) -> Result<(), StartError> {
         names::OPTIMISE_COMFORT,
     )?;
     log.info(&format!("ready: serving {}", names::OPTIMISE_COMFORT));
-    serve(&server, &service, &log).await;
+    service::serve_blocking(&server, &service, &log).await;
     log.info("shutting down");
     drop((server, log));
     ros.shutdown().await;
     Ok(())
 }
 
-async fn serve(
-    server: &Server<OptimiseComfortRequest, OptimiseComfortResponse>,
-    service: &Arc<ComfortService>,
-    log: &NodeLog,
-) {
-    let shutdown = shutdown_signal();
-    tokio::pin!(shutdown);
-    loop {
-        tokio::select! {
-            () = &mut shutdown => return,
-            request = server.async_receive_request() => match request {
-                Ok((id, request)) => {
-                    let response = answer(service, request).await;
-                    log.info(&response.message);
-                    if let Err(e) = server.async_send_response(id, response).await {
-                        log.warn(&format!("could not answer: {e:?}"));
-                    }
-                }
-                Err(e) => log.warn(&format!("dropped a request that could not be read: {e:?}")),
-            },
+impl service::BlockingService<OptimiseComfortRequest, OptimiseComfortResponse> for ComfortService {
+    fn answer(&self, request: &OptimiseComfortRequest) -> OptimiseComfortResponse {
+        ComfortService::answer(self, request)
+    }
+
+    fn internal_error(&self, reason: String) -> OptimiseComfortResponse {
+        OptimiseComfortResponse {
+            error_code: OptimiseComfortResponse::ERROR_INTERNAL,
+            message: format!("the optimisation failed: {reason}"),
+            ..Default::default()
         }
     }
-}
 
-async fn answer(
-    service: &Arc<ComfortService>,
-    request: OptimiseComfortRequest,
-) -> OptimiseComfortResponse {
-    let service = Arc::clone(service);
-    tokio::task::spawn_blocking(move || service.answer(&request))
-        .await
-        .unwrap_or_else(|e| OptimiseComfortResponse {
-            error_code: OptimiseComfortResponse::ERROR_INTERNAL,
-            message: format!("the optimisation failed: {e}"),
-            ..Default::default()
-        })
+    fn describe(&self, response: &OptimiseComfortResponse) -> String {
+        response.message.clone()
+    }
 }

@@ -3,9 +3,8 @@
 use std::sync::Arc;
 
 use fhrc_msgs::srv::{PlanRegraspRequest, PlanRegraspResponse};
-use fhrc_ros::startup::{NodeLog, StartError, shutdown_signal};
+use fhrc_ros::startup::StartError;
 use fhrc_ros::{NodeArgs, RosNode, config, names, service};
-use ros2_client::Server;
 
 use crate::regrasp::RegraspService;
 use crate::settings::Settings;
@@ -25,44 +24,27 @@ pub async fn run(args: &NodeArgs) -> Result<(), StartError> {
         names::PLAN_REGRASP,
     )?;
     log.info(&format!("ready: serving {}", names::PLAN_REGRASP));
-    serve(&server, &service, &log).await;
+    service::serve_blocking(&server, &service, &log).await;
     log.info("shutting down");
     drop((server, log));
     ros.shutdown().await;
     Ok(())
 }
 
-async fn serve(
-    server: &Server<PlanRegraspRequest, PlanRegraspResponse>,
-    service: &Arc<RegraspService>,
-    log: &NodeLog,
-) {
-    let shutdown = shutdown_signal();
-    tokio::pin!(shutdown);
-    loop {
-        tokio::select! {
-            () = &mut shutdown => return,
-            request = server.async_receive_request() => match request {
-                Ok((id, request)) => {
-                    let response = answer(service, request).await;
-                    log.info(&response.message);
-                    if let Err(e) = server.async_send_response(id, response).await {
-                        log.warn(&format!("could not answer: {e:?}"));
-                    }
-                }
-                Err(e) => log.warn(&format!("dropped a request that could not be read: {e:?}")),
-            },
+impl service::BlockingService<PlanRegraspRequest, PlanRegraspResponse> for RegraspService {
+    fn answer(&self, request: &PlanRegraspRequest) -> PlanRegraspResponse {
+        RegraspService::answer(self, request)
+    }
+
+    fn internal_error(&self, reason: String) -> PlanRegraspResponse {
+        PlanRegraspResponse {
+            error_code: PlanRegraspResponse::ERROR_INTERNAL,
+            message: format!("the planner failed: {reason}"),
+            ..Default::default()
         }
     }
-}
 
-async fn answer(service: &Arc<RegraspService>, request: PlanRegraspRequest) -> PlanRegraspResponse {
-    let service = Arc::clone(service);
-    tokio::task::spawn_blocking(move || service.answer(&request))
-        .await
-        .unwrap_or_else(|e| PlanRegraspResponse {
-            error_code: PlanRegraspResponse::ERROR_INTERNAL,
-            message: format!("the planner failed: {e}"),
-            ..Default::default()
-        })
+    fn describe(&self, response: &PlanRegraspResponse) -> String {
+        response.message.clone()
+    }
 }

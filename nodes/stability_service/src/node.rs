@@ -5,9 +5,8 @@ use std::sync::Arc;
 use fhrc_core::robot::RobotModel;
 use fhrc_msgs::srv::{CheckStabilityRequest, CheckStabilityResponse};
 use fhrc_ros::convert::BaxterArms;
-use fhrc_ros::startup::{NodeLog, StartError, entity_error, shutdown_signal};
+use fhrc_ros::startup::{StartError, entity_error};
 use fhrc_ros::{NodeArgs, RosNode, config, names, service};
-use ros2_client::Server;
 
 use crate::check::StabilityService;
 use crate::settings::Settings;
@@ -34,47 +33,27 @@ pub async fn run(args: &NodeArgs) -> Result<(), StartError> {
         names::CHECK_STABILITY,
     )?;
     log.info(&format!("ready: serving {}", names::CHECK_STABILITY));
-    serve(&server, &service, &log).await;
+    service::serve_blocking(&server, &service, &log).await;
     log.info("shutting down");
     drop((server, log));
     ros.shutdown().await;
     Ok(())
 }
 
-async fn serve(
-    server: &Server<CheckStabilityRequest, CheckStabilityResponse>,
-    service: &Arc<StabilityService>,
-    log: &NodeLog,
-) {
-    let shutdown = shutdown_signal();
-    tokio::pin!(shutdown);
-    loop {
-        tokio::select! {
-            () = &mut shutdown => return,
-            request = server.async_receive_request() => match request {
-                Ok((id, request)) => {
-                    let response = answer(service, request).await;
-                    log.info(&response.message);
-                    if let Err(e) = server.async_send_response(id, response).await {
-                        log.warn(&format!("could not answer: {e:?}"));
-                    }
-                }
-                Err(e) => log.warn(&format!("dropped a request that could not be read: {e:?}")),
-            },
+impl service::BlockingService<CheckStabilityRequest, CheckStabilityResponse> for StabilityService {
+    fn answer(&self, request: &CheckStabilityRequest) -> CheckStabilityResponse {
+        StabilityService::answer(self, request)
+    }
+
+    fn internal_error(&self, reason: String) -> CheckStabilityResponse {
+        CheckStabilityResponse {
+            error_code: CheckStabilityResponse::ERROR_INTERNAL,
+            message: format!("the check failed: {reason}"),
+            ..Default::default()
         }
     }
-}
 
-async fn answer(
-    service: &Arc<StabilityService>,
-    request: CheckStabilityRequest,
-) -> CheckStabilityResponse {
-    let service = Arc::clone(service);
-    tokio::task::spawn_blocking(move || service.answer(&request))
-        .await
-        .unwrap_or_else(|e| CheckStabilityResponse {
-            error_code: CheckStabilityResponse::ERROR_INTERNAL,
-            message: format!("the check failed: {e}"),
-            ..Default::default()
-        })
+    fn describe(&self, response: &CheckStabilityResponse) -> String {
+        response.message.clone()
+    }
 }
