@@ -234,6 +234,29 @@ impl Bench {
         .map_err(comfort_error)
     }
 
+    /// The comfort scene of `object` for another person than the bench's.
+    pub fn scene_for(
+        &self,
+        person: &Person,
+        object: &ObjectDescription,
+    ) -> Result<ComfortScene, ExperimentError> {
+        let human = HumanArm::new(
+            person,
+            &HumanModelSettings::bundled().map_err(comfort_error)?,
+            &HumanStrength::bundled().map_err(comfort_error)?,
+        )
+        .map_err(comfort_error)?;
+        ComfortScene::new(
+            &self.model,
+            &self.allowed,
+            human,
+            object,
+            GripLimits::thesis(),
+            CheckOptions::default(),
+        )
+        .map_err(comfort_error)
+    }
+
     /// For each operation, the first grasp candidate stable for it at the board's task pose.
     pub fn grasps_for(
         &self,
@@ -811,21 +834,7 @@ mod tests {
             hand: crate::comfort::Hand::Left,
             ..Person::average()
         };
-        let human = HumanArm::new(
-            &left,
-            &HumanModelSettings::bundled().unwrap(),
-            &HumanStrength::bundled().unwrap(),
-        )
-        .unwrap();
-        let scene = ComfortScene::new(
-            &bench.model,
-            &bench.allowed,
-            human,
-            &object,
-            GripLimits::thesis(),
-            CheckOptions::default(),
-        )
-        .unwrap();
+        let scene = bench.scene_for(&left, &object).unwrap();
         let candidate = grasps[0].as_ref().unwrap();
         let q = query(
             &operations[0],
@@ -886,21 +895,7 @@ mod tests {
             area_max: nalgebra::Point3::new(2.0, 0.5, -0.92),
             ..Person::average()
         };
-        let human = HumanArm::new(
-            &far,
-            &HumanModelSettings::bundled().unwrap(),
-            &HumanStrength::bundled().unwrap(),
-        )
-        .unwrap();
-        let scene = ComfortScene::new(
-            &bench.model,
-            &bench.allowed,
-            human,
-            &object,
-            GripLimits::thesis(),
-            CheckOptions::default(),
-        )
-        .unwrap();
+        let scene = bench.scene_for(&far, &object).unwrap();
         let quick = ComfortSettings {
             attempts: 50,
             random_attempts: 50,
