@@ -11,6 +11,7 @@ use std::time::{Duration, Instant};
 
 pub mod contact_sets;
 pub mod ros;
+pub mod service_process;
 pub mod tasks;
 
 /// The directory holding the workspace's binaries (`target/<profile>`): the test binary's

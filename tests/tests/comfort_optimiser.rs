@@ -14,10 +14,9 @@ use fhrc_ros::convert::{
     BaxterArms, candidate_from_msg, candidate_to_msg, modelled_operation_to_msg, object_to_msg,
     pose_from_msg,
 };
-use fhrc_ros::service::{CallOptions, call, create_client};
-use fhrc_ros::{RosNode, names};
-use fhrc_system_tests::ros::node_args;
-use fhrc_system_tests::{NodeProcess, fresh_domain, require_isolation};
+use fhrc_ros::names;
+use fhrc_system_tests::require_isolation;
+use fhrc_system_tests::service_process::ServiceProcess;
 
 /// The drilling grid's first operations with, for each, the first grasp stable at the task pose.
 fn drilling_problem(count: usize) -> (ObjectDescription, Vec<(ModelledOperation, Candidate)>) {
@@ -53,44 +52,15 @@ fn request(
     }
 }
 
-struct Service {
-    process: NodeProcess,
-    ros: RosNode,
-    client: ros2_client::Client<Request, Response>,
-}
+type Service = ServiceProcess<Request, Response>;
 
-impl Service {
-    fn start() -> Self {
-        let domain = fresh_domain();
-        let process = NodeProcess::spawn("comfort_optimiser", &[], domain, &[]);
-        process.wait_ready();
-        let mut ros = RosNode::start(&node_args(domain), "comfort_test").unwrap();
-        let client =
-            create_client::<Request, Response>(&mut ros.node, ros.mapping, names::OPTIMISE_COMFORT)
-                .unwrap();
-        Self {
-            process,
-            ros,
-            client,
-        }
-    }
-
-    async fn optimise(&self, request: Request) -> Response {
-        let options = CallOptions {
-            attempt_timeout: Duration::from_secs(60),
-            attempts: 1,
-            ..CallOptions::default()
-        };
-        call(&self.ros.node, &self.client, request, options)
-            .await
-            .expect("no reply from /fhrc/optimise_comfort")
-    }
-
-    async fn stop(self) {
-        drop(self.client);
-        self.ros.shutdown().await;
-        assert!(self.process.stop(Duration::from_secs(10)).success());
-    }
+fn start_service() -> Service {
+    ServiceProcess::start(
+        "comfort_optimiser",
+        names::OPTIMISE_COMFORT,
+        &[],
+        Duration::from_secs(60),
+    )
 }
 
 /// The reply's configuration holds the same grasps, its joints put the grippers on them at the
@@ -136,16 +106,16 @@ fn assert_holds(
 async fn comfort_planner_answers_from_another_process_and_beats_random() {
     require_isolation();
     let (object, problems) = drilling_problem(2);
-    let service = Service::start();
+    let service = start_service();
     for (op, candidate) in &problems {
         let best = service
-            .optimise(request(&object, op, candidate, Request::PLANNER_COMFORT))
+            .call(request(&object, op, candidate, Request::PLANNER_COMFORT))
             .await;
         assert_eq!(best.error_code, Response::ERROR_NONE, "{}", best.message);
         assert_holds(&best, &object, op, candidate);
         assert!(best.planning_time > 0.0 && best.evaluations > 0);
         let random = service
-            .optimise(request(&object, op, candidate, Request::PLANNER_RANDOM))
+            .call(request(&object, op, candidate, Request::PLANNER_RANDOM))
             .await;
         if random.error_code == Response::ERROR_NONE {
             assert_holds(&random, &object, op, candidate);
@@ -165,12 +135,12 @@ async fn bad_requests_get_clear_errors_and_the_service_keeps_serving() {
     require_isolation();
     let (object, problems) = drilling_problem(1);
     let (op, candidate) = &problems[0];
-    let service = Service::start();
+    let service = start_service();
 
     let mut nan = request(&object, op, candidate, Request::PLANNER_COMFORT);
     nan.muscular_weight = f64::NAN;
     nan.peripersonal_weight = 1.0;
-    let reply = service.optimise(nan).await;
+    let reply = service.call(nan).await;
     assert_eq!(
         reply.error_code,
         Response::ERROR_BAD_REQUEST,
@@ -199,7 +169,7 @@ async fn bad_requests_get_clear_errors_and_the_service_keeps_serving() {
             z: -0.92,
         },
     };
-    let reply = service.optimise(too_short).await;
+    let reply = service.call(too_short).await;
     assert_eq!(
         reply.error_code,
         Response::ERROR_INFEASIBLE,
@@ -215,7 +185,7 @@ async fn bad_requests_get_clear_errors_and_the_service_keeps_serving() {
         handedness: 7,
         ..Person::default()
     };
-    let reply = service.optimise(bad_hand).await;
+    let reply = service.call(bad_hand).await;
     assert_eq!(
         reply.error_code,
         Response::ERROR_BAD_REQUEST,
@@ -225,7 +195,7 @@ async fn bad_requests_get_clear_errors_and_the_service_keeps_serving() {
 
     let mut unknown_planner = request(&object, op, candidate, 9);
     unknown_planner.seed = 1;
-    let reply = service.optimise(unknown_planner).await;
+    let reply = service.call(unknown_planner).await;
     assert_eq!(
         reply.error_code,
         Response::ERROR_BAD_REQUEST,
@@ -234,7 +204,7 @@ async fn bad_requests_get_clear_errors_and_the_service_keeps_serving() {
     );
 
     let reply = service
-        .optimise(request(&object, op, candidate, Request::PLANNER_COMFORT))
+        .call(request(&object, op, candidate, Request::PLANNER_COMFORT))
         .await;
     assert_eq!(reply.error_code, Response::ERROR_NONE, "{}", reply.message);
     service.stop().await;

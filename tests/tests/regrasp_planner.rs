@@ -16,10 +16,9 @@ use fhrc_core::task::ObjectDescription;
 use fhrc_msgs::msg::{Configuration, GripperEvent as EventMsg};
 use fhrc_msgs::srv::{PlanRegraspRequest as Request, PlanRegraspResponse as Response};
 use fhrc_ros::convert::{BaxterArms, object_to_msg, pose_to_msg};
-use fhrc_ros::service::{CallOptions, call, create_client};
-use fhrc_ros::{RosNode, names};
-use fhrc_system_tests::ros::node_args;
-use fhrc_system_tests::{NodeProcess, fresh_domain, require_isolation, workspace_root};
+use fhrc_ros::names;
+use fhrc_system_tests::service_process::ServiceProcess;
+use fhrc_system_tests::{require_isolation, workspace_root};
 use rand::SeedableRng;
 use rand_chacha::ChaCha8Rng;
 
@@ -106,48 +105,15 @@ fn request(object: &ObjectDescription, start: &RegraspState, goal: &RegraspState
     }
 }
 
-struct Service {
-    process: NodeProcess,
-    ros: RosNode,
-    client: ros2_client::Client<Request, Response>,
-}
+type Service = ServiceProcess<Request, Response>;
 
-impl Service {
-    fn start() -> Self {
-        let domain = fresh_domain();
-        let process = NodeProcess::spawn("regrasp_planner", &[], domain, &[]);
-        process.wait_ready();
-        let mut ros = RosNode::start(&node_args(domain), "regrasp_test").unwrap();
-        let client =
-            create_client::<Request, Response>(&mut ros.node, ros.mapping, names::PLAN_REGRASP)
-                .unwrap();
-        Self {
-            process,
-            ros,
-            client,
-        }
-    }
-
-    async fn plan(&self, request: Request) -> Response {
-        let options = CallOptions {
-            attempt_timeout: Duration::from_secs(20),
-            attempts: 1,
-            ..CallOptions::default()
-        };
-        match call(&self.ros.node, &self.client, request, options).await {
-            Ok(reply) => reply,
-            Err(e) => panic!(
-                "no reply from /fhrc/plan_regrasp: {e:?}; the node said:\n{}",
-                self.process.output_text()
-            ),
-        }
-    }
-
-    async fn stop(self) {
-        drop(self.client);
-        self.ros.shutdown().await;
-        assert!(self.process.stop(Duration::from_secs(10)).success());
-    }
+fn start_service() -> Service {
+    ServiceProcess::start(
+        "regrasp_planner",
+        names::PLAN_REGRASP,
+        &[],
+        Duration::from_secs(20),
+    )
 }
 
 fn seconds(d: &fhrc_msgs::builtin_interfaces::Duration) -> f64 {
@@ -262,8 +228,8 @@ async fn a_light_board_is_regrasped_from_another_process_and_the_trajectory_vali
     let scene = scene(&object);
     let found = states(&scene, 2, 11);
     let (start, goal) = (&found[0], &found[1]);
-    let service = Service::start();
-    let reply = service.plan(request(&object, start, goal)).await;
+    let service = start_service();
+    let reply = service.call(request(&object, start, goal)).await;
     assert_eq!(reply.error_code, Response::ERROR_NONE, "{}", reply.message);
     assert!(reply.planning_time > 0.0);
     assert_eq!(reply.gripper_events.len(), 4, "{}", reply.message);
@@ -278,7 +244,7 @@ async fn bad_requests_get_clear_error_codes_and_the_service_keeps_serving() {
     let scene = scene(&object);
     let found = states(&scene, 2, 12);
     let (start, goal) = (&found[0], &found[1]);
-    let service = Service::start();
+    let service = start_service();
     let expect = |reply: &Response, code: u16, what: &str| {
         assert_eq!(reply.error_code, code, "{what}: {}", reply.message);
         assert!(!reply.message.is_empty());
@@ -287,7 +253,7 @@ async fn bad_requests_get_clear_error_codes_and_the_service_keeps_serving() {
     let mut nan = request(&object, start, goal);
     nan.start.object_pose.position.x = f64::NAN;
     expect(
-        &service.plan(nan).await,
+        &service.call(nan).await,
         Response::ERROR_BAD_REQUEST,
         "NaN pose",
     );
@@ -295,7 +261,7 @@ async fn bad_requests_get_clear_error_codes_and_the_service_keeps_serving() {
     let mut press = request(&object, start, goal);
     press.goal.left_mode = Configuration::ARM_PRESS;
     expect(
-        &service.plan(press).await,
+        &service.call(press).await,
         Response::ERROR_UNKNOWN_GRASP,
         "a press",
     );
@@ -303,7 +269,7 @@ async fn bad_requests_get_clear_error_codes_and_the_service_keeps_serving() {
     let mut off = request(&object, start, goal);
     off.goal.joint_positions[3] += 0.3;
     expect(
-        &service.plan(off).await,
+        &service.call(off).await,
         Response::ERROR_UNKNOWN_GRASP,
         "joints off the grasp",
     );
@@ -314,7 +280,7 @@ async fn bad_requests_get_clear_error_codes_and_the_service_keeps_serving() {
     far.goal.joint_names.clear();
     far.goal.joint_positions.clear();
     expect(
-        &service.plan(far).await,
+        &service.call(far).await,
         Response::ERROR_UNREACHABLE,
         "out of reach",
     );
@@ -324,7 +290,7 @@ async fn bad_requests_get_clear_error_codes_and_the_service_keeps_serving() {
     sunk.start.object_pose.position.z = -0.21;
     sunk.start.joint_names.clear();
     sunk.start.joint_positions.clear();
-    let reply = service.plan(sunk).await;
+    let reply = service.call(sunk).await;
     assert!(
         [Response::ERROR_START_INVALID, Response::ERROR_UNREACHABLE].contains(&reply.error_code),
         "a colliding start: {} {}",
@@ -335,12 +301,12 @@ async fn bad_requests_get_clear_error_codes_and_the_service_keeps_serving() {
     let mut quick = request(&object, start, goal);
     quick.timeout = -1.0;
     expect(
-        &service.plan(quick).await,
+        &service.call(quick).await,
         Response::ERROR_BAD_REQUEST,
         "a negative timeout",
     );
 
-    let reply = service.plan(request(&object, start, goal)).await;
+    let reply = service.call(request(&object, start, goal)).await;
     assert_eq!(reply.error_code, Response::ERROR_NONE, "{}", reply.message);
     assert_executable(&scene, &reply, start, goal);
     service.stop().await;

@@ -10,10 +10,10 @@ use fhrc_msgs::geometry_msgs::Vector3 as Vector3Msg;
 use fhrc_msgs::msg::{Configuration, ContactRegion, ModelledOperation};
 use fhrc_msgs::srv::{CheckStabilityRequest as Request, CheckStabilityResponse as Response};
 use fhrc_ros::convert::{modelled_operation_to_msg, object_to_msg, point_to_msg, pose_to_msg};
-use fhrc_ros::service::{CallOptions, call, create_client};
-use fhrc_ros::{RosNode, names};
-use fhrc_system_tests::ros::node_args;
-use fhrc_system_tests::{NodeProcess, fresh_domain, require_isolation};
+use fhrc_ros::names;
+use fhrc_ros::service::CallOptions;
+use fhrc_system_tests::require_isolation;
+use fhrc_system_tests::service_process::ServiceProcess;
 use nalgebra::{Isometry3, Point3, Translation3, UnitQuaternion, Vector3};
 
 const NEUTRAL: [f64; 7] = [0.0, -0.55, 0.0, 0.75, 0.0, 1.26, 0.0];
@@ -113,52 +113,23 @@ fn request(configurations: Vec<Configuration>, operations: Vec<ModelledOperation
     }
 }
 
-struct Service {
-    process: NodeProcess,
-    ros: RosNode,
-    client: ros2_client::Client<Request, Response>,
-}
+type Service = ServiceProcess<Request, Response>;
 
-impl Service {
-    fn start(extra: &[&str]) -> Self {
-        let domain = fresh_domain();
-        let process = NodeProcess::spawn("stability_service", extra, domain, &[]);
-        process.wait_ready();
-        let mut ros = RosNode::start(&node_args(domain), "stability_test").unwrap();
-        let client =
-            create_client::<Request, Response>(&mut ros.node, ros.mapping, names::CHECK_STABILITY)
-                .unwrap();
-        Self {
-            process,
-            ros,
-            client,
-        }
-    }
-
-    async fn check(&self, request: Request) -> Response {
-        let options = CallOptions {
-            attempt_timeout: Duration::from_secs(60),
-            attempts: 1,
-            ..CallOptions::default()
-        };
-        call(&self.ros.node, &self.client, request, options)
-            .await
-            .expect("no reply from /fhrc/check_stability")
-    }
-
-    async fn stop(self) {
-        drop(self.client);
-        self.ros.shutdown().await;
-        assert!(self.process.stop(Duration::from_secs(10)).success());
-    }
+fn start_service(args: &[&str]) -> Service {
+    ServiceProcess::start(
+        "stability_service",
+        names::CHECK_STABILITY,
+        args,
+        Duration::from_secs(60),
+    )
 }
 
 #[tokio::test(flavor = "multi_thread", worker_threads = 2)]
 async fn grasp_holds_a_gentle_drilling_but_not_a_violent_one() {
     require_isolation();
-    let service = Service::start(&[]);
+    let service = start_service(&[]);
     let reply = service
-        .check(request(
+        .call(request(
             vec![left_grasp_configuration()],
             vec![drilling(0.0, 0.0, 2.0), drilling(0.25, 0.15, 400.0)],
         ))
@@ -180,7 +151,7 @@ async fn grasp_holds_a_gentle_drilling_but_not_a_violent_one() {
 #[tokio::test(flavor = "multi_thread", worker_threads = 2)]
 async fn containment_on_and_off_give_the_same_matrix() {
     require_isolation();
-    let service = Service::start(&[]);
+    let service = start_service(&[]);
     let configurations: Vec<Configuration> = [
         None,
         Some((0.0, 0.0)),
@@ -194,10 +165,10 @@ async fn containment_on_and_off_give_the_same_matrix() {
         .map(|k| drilling(-0.25 + 0.1 * f64::from(k), 0.12, 19.0))
         .collect();
     let naive = service
-        .check(request(configurations.clone(), operations.clone()))
+        .call(request(configurations.clone(), operations.clone()))
         .await;
     let pruned = service
-        .check(Request {
+        .call(Request {
             use_containment: true,
             ..request(configurations, operations)
         })
@@ -215,11 +186,11 @@ async fn containment_on_and_off_give_the_same_matrix() {
 #[tokio::test(flavor = "multi_thread", worker_threads = 2)]
 async fn bad_requests_get_error_codes_and_the_service_keeps_serving() {
     require_isolation();
-    let service = Service::start(&["--set", "max_entries=10"]);
+    let service = start_service(&["--set", "max_entries=10"]);
     let mut nan_pose = left_grasp_configuration();
     nan_pose.object_pose.position.x = f64::NAN;
     let reply = service
-        .check(request(vec![nan_pose], vec![drilling(0.0, 0.0, 2.0)]))
+        .call(request(vec![nan_pose], vec![drilling(0.0, 0.0, 2.0)]))
         .await;
     assert_eq!(
         reply.error_code,
@@ -238,7 +209,7 @@ async fn bad_requests_get_error_codes_and_the_service_keeps_serving() {
     let mut unknown_joint = left_grasp_configuration();
     unknown_joint.joint_names[3] = "left_elbow".into();
     let reply = service
-        .check(request(vec![unknown_joint], vec![drilling(0.0, 0.0, 2.0)]))
+        .call(request(vec![unknown_joint], vec![drilling(0.0, 0.0, 2.0)]))
         .await;
     assert_eq!(
         reply.error_code,
@@ -248,7 +219,7 @@ async fn bad_requests_get_error_codes_and_the_service_keeps_serving() {
     );
 
     let reply = service
-        .check(request(
+        .call(request(
             vec![left_grasp_configuration(); 4],
             vec![drilling(0.0, 0.0, 2.0); 3],
         ))
@@ -261,7 +232,7 @@ async fn bad_requests_get_error_codes_and_the_service_keeps_serving() {
     );
 
     let reply = service
-        .check(request(
+        .call(request(
             vec![left_grasp_configuration()],
             vec![drilling(0.0, 0.0, 2.0)],
         ))
@@ -276,7 +247,7 @@ async fn batch_beyond_one_reply_goes_in_chunks_with_identical_containment_verdic
     use fhrc_ros::stability_client::{DEFAULT_MAX_ENTRIES, check_stability_batched};
     use fhrc_system_tests::contact_sets::contact_configurations;
     require_isolation();
-    let service = Service::start(&[]);
+    let service = start_service(&[]);
     let task = TaskPattern::from_name("stool_fabrication")
         .unwrap()
         .generate(0)
@@ -292,7 +263,7 @@ async fn batch_beyond_one_reply_goes_in_chunks_with_identical_containment_verdic
         configurations: contact_configurations(224),
         ..Default::default()
     };
-    let whole = service.check(batch.clone()).await;
+    let whole = service.call(batch.clone()).await;
     assert_eq!(
         whole.error_code,
         Response::ERROR_TOO_LARGE,
@@ -310,15 +281,10 @@ async fn batch_beyond_one_reply_goes_in_chunks_with_identical_containment_verdic
             use_containment,
             ..batch.clone()
         };
-        let reply = check_stability_batched(
-            &service.ros.node,
-            &service.client,
-            &request,
-            DEFAULT_MAX_ENTRIES,
-            options,
-        )
-        .await
-        .unwrap();
+        let (node, client) = service.client();
+        let reply = check_stability_batched(node, client, &request, DEFAULT_MAX_ENTRIES, options)
+            .await
+            .unwrap();
         assert_eq!(reply.error_code, Response::ERROR_NONE, "{}", reply.message);
         assert_eq!(reply.stable.len(), 224 * 28);
         replies.push(reply);
