@@ -6,7 +6,9 @@
 use std::path::{Path, PathBuf};
 
 use fhrc_core::robot::collision::{AllowedCollisions, Environment};
+use fhrc_core::stability::GripLimits;
 use fhrc_core::task::OperationLibrary;
+use serde::Deserialize;
 use serde::de::DeserializeOwned;
 use serde_norway::Value;
 
@@ -168,6 +170,37 @@ pub fn allowed_collisions() -> Result<AllowedCollisions, ConfigError> {
         source_name: path.display().to_string(),
         reason: e.to_string(),
     })
+}
+
+/// Grip wrench limits as they appear in a node's YAML (`grip_limits: {upper, lower}`), in the
+/// gripper frame; the default is the thesis' (5.3: Baxter's grippers on foam boards).
+#[derive(Debug, Clone, Copy, Deserialize)]
+#[serde(deny_unknown_fields)]
+pub struct GripLimitsSetting {
+    /// `f+` = [Px, Py, Pz, Rx, Ry, Rz], N and N m.
+    pub upper: [f64; 6],
+    /// `f-`.
+    pub lower: [f64; 6],
+}
+
+impl Default for GripLimitsSetting {
+    fn default() -> Self {
+        let thesis = GripLimits::thesis();
+        Self {
+            upper: std::array::from_fn(|i| thesis.upper[i]),
+            lower: std::array::from_fn(|i| thesis.lower[i]),
+        }
+    }
+}
+
+impl GripLimitsSetting {
+    /// As the library's type.
+    pub fn limits(&self) -> GripLimits {
+        GripLimits {
+            upper: self.upper.into(),
+            lower: self.lower.into(),
+        }
+    }
 }
 
 #[cfg(test)]

@@ -2,7 +2,7 @@
 use std::path::PathBuf;
 
 use fhrc_core::comfort::ComfortSettings;
-use fhrc_core::stability::GripLimits;
+use fhrc_ros::config::GripLimitsSetting;
 use serde::Deserialize;
 
 /// Settings of comfort_optimiser.
@@ -41,29 +41,8 @@ pub struct PersonSetting {
     pub standing_area_max: [f64; 3],
 }
 
-/// Grip limits as they appear in YAML.
-#[derive(Debug, Clone, Copy, Deserialize)]
-#[serde(deny_unknown_fields)]
-pub struct GripLimitsSetting {
-    /// `f+` = [Px, Py, Pz, Rx, Ry, Rz], N and N m.
-    pub upper: [f64; 6],
-    /// `f-`.
-    pub lower: [f64; 6],
-}
-
-impl GripLimitsSetting {
-    /// As the library's type.
-    pub fn limits(&self) -> GripLimits {
-        GripLimits {
-            upper: self.upper.into(),
-            lower: self.lower.into(),
-        }
-    }
-}
-
 impl Default for Settings {
     fn default() -> Self {
-        let thesis = GripLimits::thesis();
         let person = fhrc_core::comfort::Person::average();
         Self {
             search: ComfortSettings::default(),
@@ -78,10 +57,7 @@ impl Default for Settings {
             },
             max_starts: 50,
             max_operations: 500,
-            grip_limits: GripLimitsSetting {
-                upper: std::array::from_fn(|i| thesis.upper[i]),
-                lower: std::array::from_fn(|i| thesis.lower[i]),
-            },
+            grip_limits: GripLimitsSetting::default(),
         }
     }
 }

@@ -1,5 +1,5 @@
 //! The node's settings (`config/stability_service.yaml`).
-use fhrc_core::stability::GripLimits;
+use fhrc_ros::config::GripLimitsSetting;
 use serde::Deserialize;
 
 /// Settings of stability_service.
@@ -21,38 +21,14 @@ pub struct Settings {
     pub threads: usize,
 }
 
-/// Grip limits as they appear in YAML.
-#[derive(Debug, Clone, Copy, Deserialize)]
-#[serde(deny_unknown_fields)]
-pub struct GripLimitsSetting {
-    /// `f+` = [Px, Py, Pz, Rx, Ry, Rz], N and N m.
-    pub upper: [f64; 6],
-    /// `f-`.
-    pub lower: [f64; 6],
-}
-
 impl Default for Settings {
     fn default() -> Self {
-        let thesis = GripLimits::thesis();
         Self {
             max_configurations: 20_000,
             max_operations: 2_000,
             max_entries: 4_096,
             threads: std::thread::available_parallelism().map_or(1, usize::from),
-            grip_limits: GripLimitsSetting {
-                upper: std::array::from_fn(|i| thesis.upper[i]),
-                lower: std::array::from_fn(|i| thesis.lower[i]),
-            },
-        }
-    }
-}
-
-impl GripLimitsSetting {
-    /// As the library's type.
-    pub fn limits(&self) -> GripLimits {
-        GripLimits {
-            upper: self.upper.into(),
-            lower: self.lower.into(),
+            grip_limits: GripLimitsSetting::default(),
         }
     }
 }
