@@ -31,7 +31,8 @@ fn time_family(
     let (mut total, mut comfort, mut answered) = (0.0, 0.0, 0);
     for (i, (op, grasp)) in operations.iter().zip(&grasps).enumerate() {
         let Some(candidate) = grasp else { continue };
-        let q = query(op, candidate, settings.weights, ComfortPlannerKind::Comfort);
+        let q = query(op, candidate, settings.weights, ComfortPlannerKind::Comfort)
+            .expect("grasp candidate");
         let mut rng = ChaCha8Rng::seed_from_u64(i as u64);
         let start = Instant::now();
         let plan = plan_comfort(&scene, &q, search, &mut rng);

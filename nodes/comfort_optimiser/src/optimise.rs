@@ -8,9 +8,9 @@ use std::time::Instant;
 use fhrc_core::comfort::{
     ComfortError, ComfortPlan, ComfortPlannerKind, ComfortQuery, ComfortScene, ComfortWeights,
     HUMAN_JOINTS, Hand, HeldGrasps, HumanArm, HumanModelSettings, HumanStrength, Person,
-    plan_comfort,
+    plan_comfort, start_of,
 };
-use fhrc_core::graph::{ArmContact, ArmState, Candidate};
+use fhrc_core::graph::Candidate;
 use fhrc_core::robot::RobotModel;
 use fhrc_core::robot::collision::AllowedCollisions;
 use fhrc_core::stability::{CheckOptions, GripLimits, Side};
@@ -108,7 +108,7 @@ impl ComfortService {
         let also = self.also_stable(request)?;
         let candidate =
             candidate_from_msg(&request.configuration, "configuration", &self.arms).map_err(bad)?;
-        let grasps = held_grasps(&candidate)?;
+        let grasps = HeldGrasps::of_candidate(&candidate).map_err(failure)?;
         let person = self.person(&request.person)?;
         let weights = weights(request)?;
         let planner = ComfortPlannerKind::from_code(request.planner).ok_or_else(|| {
@@ -126,10 +126,7 @@ impl ComfortService {
             operation: &operation,
             also_stable: &also,
             grasps,
-            start: Some((
-                candidate.object_pose,
-                [candidate.left.joints, candidate.right.joints],
-            )),
+            start: Some(start_of(&candidate)),
             weights,
             planner,
         };
@@ -258,33 +255,6 @@ impl ComfortService {
             planning_time: 0.0,
         }
     }
-}
-
-/// The grasps of the configuration; presses are refused (comfort planning moves the object in
-/// the air, holding it with grasps only).
-fn held_grasps(candidate: &Candidate) -> Result<HeldGrasps, Failure> {
-    let grasp = |arm: &ArmState, side: &str| match arm.contact {
-        ArmContact::Free => Ok(None),
-        ArmContact::Grasp(pose) => Ok(Some(pose)),
-        ArmContact::Press(_) => Err(bad_request(format!(
-            "configuration.{side}_mode: comfort optimisation keeps grasps only, not presses"
-        ))),
-    };
-    let grasps = HeldGrasps {
-        left: grasp(&candidate.left, "left")?,
-        right: grasp(&candidate.right, "right")?,
-    };
-    if grasps.left.is_none() && grasps.right.is_none() {
-        return Err(bad_request(
-            "configuration: the robot must grasp the object with at least one gripper".into(),
-        ));
-    }
-    if !candidate.environment.is_empty() {
-        return Err(bad_request(
-            "configuration: comfort optimisation moves the object in the air; environment contacts are not kept".into(),
-        ));
-    }
-    Ok(grasps)
 }
 
 fn weights(request: &Request) -> Result<ComfortWeights, Failure> {

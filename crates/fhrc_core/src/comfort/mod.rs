@@ -35,7 +35,7 @@ pub use peripersonal::{
 };
 pub use planner::{
     ComfortPlan, ComfortPlannerKind, ComfortQuery, ComfortSettings, ComfortWeights, HeldGrasps,
-    StartConfiguration, plan_comfort,
+    StartConfiguration, plan_comfort, start_of,
 };
 pub use scene::{ComfortScene, robot_ik_settings};
 pub use strength::{HumanStrength, JointStrength, ScaledStrength, StrengthCurve};

@@ -22,6 +22,7 @@ use super::human::{BodyPose, HUMAN_ARM_DOF};
 use super::muscular::{Muscular, ToolLoad, hand_wrench, muscular_comfort};
 use super::peripersonal::{nearest_distance, weighted_mean_distance};
 use super::scene::ComfortScene;
+use crate::graph::{ArmContact, ArmState, Candidate as GraphCandidate};
 use crate::robot::ARM_DOF;
 use crate::stability::{GraspConfiguration, GripperState, Side, Verdict, check_grasp};
 use crate::task::ModelledOperation;
@@ -204,6 +205,36 @@ pub struct HeldGrasps {
 }
 
 impl HeldGrasps {
+    /// The grasps of an operation-graph configuration, which comfort planning moves in the air:
+    /// [`ComfortError::Invalid`] for a press, environment contacts, or no grasp at all.
+    pub fn of_candidate(candidate: &GraphCandidate) -> Result<Self, ComfortError> {
+        let grasp = |arm: &ArmState, side: &str| match arm.contact {
+            ArmContact::Free => Ok(None),
+            ArmContact::Grasp(pose) => Ok(Some(pose)),
+            ArmContact::Press(_) => Err(ComfortError::invalid(
+                &format!("configuration.{side}_mode"),
+                "comfort optimisation keeps grasps only, not presses",
+            )),
+        };
+        let grasps = Self {
+            left: grasp(&candidate.left, "left")?,
+            right: grasp(&candidate.right, "right")?,
+        };
+        if grasps.left.is_none() && grasps.right.is_none() {
+            return Err(ComfortError::invalid(
+                "configuration",
+                "the robot must grasp the object with at least one gripper",
+            ));
+        }
+        if !candidate.environment.is_empty() {
+            return Err(ComfortError::invalid(
+                "configuration",
+                "comfort optimisation moves the object in the air; environment contacts are not kept",
+            ));
+        }
+        Ok(grasps)
+    }
+
     fn sides(&self) -> Vec<(Side, Isometry3<f64>)> {
         [(Side::Left, self.left), (Side::Right, self.right)]
             .into_iter()
@@ -214,6 +245,14 @@ impl HeldGrasps {
 
 /// A known configuration of the grasps: the object pose and the left and right arms' joints.
 pub type StartConfiguration = (Isometry3<f64>, [Option<[f64; ARM_DOF]>; 2]);
+
+/// The start configuration of a candidate: its object pose and the joints of both arms.
+pub fn start_of(candidate: &GraphCandidate) -> StartConfiguration {
+    (
+        candidate.object_pose,
+        [candidate.left.joints, candidate.right.joints],
+    )
+}
 
 /// One request: the operation, the robot's grasps, an optional known configuration to start
 /// from (object pose and joints), the weights and the planner.

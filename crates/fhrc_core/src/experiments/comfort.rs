@@ -19,14 +19,12 @@ use super::error::ExperimentError;
 use crate::comfort::{
     BodyPose, ComfortError, ComfortPlan, ComfortPlannerKind, ComfortQuery, ComfortScene,
     ComfortSettings, ComfortWeights, HeldGrasps, HumanArm, HumanModelSettings, HumanStrength,
-    Person, ToolLoad, hand_wrench, human_ik_settings, muscular_comfort,
+    Person, ToolLoad, hand_wrench, human_ik_settings, muscular_comfort, start_of,
 };
-use crate::graph::{ArmContact, Candidate, GraspCandidateSettings, grasp_candidates};
+use crate::graph::{ArmChains, Candidate, GraspCandidateSettings, grasp_candidates};
 use crate::robot::collision::AllowedCollisions;
-use crate::robot::{ARM_DOF, IkSettings, IkSolver, RobotModel};
-use crate::stability::{
-    CheckOptions, GraspConfiguration, GripLimits, GripperState, Side, check_grasp,
-};
+use crate::robot::{IkSettings, IkSolver, RobotModel};
+use crate::stability::{CheckOptions, GripLimits, check_grasp};
 use crate::task::patterns::{CircularCut, DrillingGrid};
 use crate::task::{ModelledOperation, ObjectDescription, OperationLibrary, model_task};
 
@@ -277,10 +275,10 @@ impl Bench {
             field: "candidates".into(),
             reason: e.to_string(),
         })?;
-        let scene = self.scene(object)?;
+        let chains = ArmChains::new(&self.model)?;
         operations
             .iter()
-            .map(|op| first_stable(&scene, &candidates, object, op))
+            .map(|op| first_stable(&chains, &candidates, object, op))
             .collect()
     }
 }
@@ -293,13 +291,19 @@ fn comfort_error(e: ComfortError) -> ExperimentError {
 }
 
 fn first_stable(
-    scene: &ComfortScene,
+    chains: &ArmChains,
     candidates: &[Candidate],
     object: &ObjectDescription,
     op: &ModelledOperation,
 ) -> Result<Option<Candidate>, ExperimentError> {
     for candidate in candidates {
-        let config = grasp_configuration(scene, candidate)?;
+        let config =
+            chains
+                .grasp_configuration(candidate)
+                .map_err(|e| ExperimentError::BadSetting {
+                    field: "candidates".into(),
+                    reason: e.to_string(),
+                })?;
         let verdict = check_grasp(
             &config,
             object,
@@ -318,57 +322,21 @@ fn first_stable(
     Ok(None)
 }
 
-fn arm_joints(candidate: &Candidate) -> [Option<[f64; ARM_DOF]>; 2] {
-    [candidate.left.joints, candidate.right.joints]
-}
-
-fn grasp_configuration(
-    scene: &ComfortScene,
-    candidate: &Candidate,
-) -> Result<GraspConfiguration, ExperimentError> {
-    let mut grippers = Vec::new();
-    for (side, q) in [Side::Left, Side::Right]
-        .into_iter()
-        .zip(arm_joints(candidate))
-    {
-        if let Some(q) = q {
-            let chain = &scene.arm(side).chain;
-            grippers.push(GripperState::from_arm(chain, side, &q)?);
-        }
-    }
-    Ok(GraspConfiguration {
-        object_pose: candidate.object_pose,
-        grippers,
-    })
-}
-
-/// The grasps of a candidate.
-pub fn held_grasps(candidate: &Candidate) -> HeldGrasps {
-    let grasp = |contact: &ArmContact| match contact {
-        ArmContact::Grasp(pose) => Some(*pose),
-        _ => None,
-    };
-    HeldGrasps {
-        left: grasp(&candidate.left.contact),
-        right: grasp(&candidate.right.contact),
-    }
-}
-
-/// The query of one operation with its grasp candidate.
+/// The query of one operation with its grasp candidate (whose grasps and pose are the start).
 pub fn query<'a>(
     op: &'a ModelledOperation,
     candidate: &Candidate,
     weights: ComfortWeights,
     planner: ComfortPlannerKind,
-) -> ComfortQuery<'a> {
-    ComfortQuery {
+) -> Result<ComfortQuery<'a>, ComfortError> {
+    Ok(ComfortQuery {
         operation: op,
         also_stable: &[],
-        grasps: held_grasps(candidate),
-        start: Some((candidate.object_pose, arm_joints(candidate))),
+        grasps: HeldGrasps::of_candidate(candidate)?,
+        start: Some(start_of(candidate)),
         weights,
         planner,
-    }
+    })
 }
 
 /// Runs table 7.1: both families, the four planners, every operation with a stable grasp.
@@ -404,7 +372,7 @@ fn plan_family(
                 continue;
             };
             let mut rng = ChaCha8Rng::seed_from_u64(settings.seed ^ ((k as u64) << 32) ^ i as u64);
-            let q = query(op, candidate, settings.weights, planner);
+            let q = query(op, candidate, settings.weights, planner).map_err(comfort_error)?;
             answers.push(crate::comfort::plan_comfort(scene, &q, &settings.search, &mut rng).ok());
         }
         let ms = started.elapsed().as_secs_f64() * 1e3 / operations.len().max(1) as f64;
@@ -524,7 +492,8 @@ pub fn comfort_curve(settings: &Settings) -> Result<Vec<Option<(f64, f64)>>, Exp
         });
     };
     let mut rng = ChaCha8Rng::seed_from_u64(settings.seed);
-    let q = query(op, candidate, settings.weights, ComfortPlannerKind::Comfort);
+    let q = query(op, candidate, settings.weights, ComfortPlannerKind::Comfort)
+        .map_err(comfort_error)?;
     let plan = crate::comfort::plan_comfort(&scene, &q, &settings.search, &mut rng)
         .map_err(comfort_error)?;
     let centre = plan.object_pose * op.operation.pose.translation.vector;
@@ -699,6 +668,7 @@ mod tests {
 
     use super::*;
     use crate::comfort::{ComfortError, minimum_distance, plan_comfort};
+    use crate::stability::{GraspConfiguration, GripperState, Side};
 
     fn small() -> Settings {
         Settings {
@@ -800,7 +770,7 @@ mod tests {
             for (i, (op, grasp)) in operations.iter().zip(&grasps).enumerate() {
                 let Some(candidate) = grasp else { continue };
                 let run = |planner| {
-                    let q = query(op, candidate, settings.weights, planner);
+                    let q = query(op, candidate, settings.weights, planner).unwrap();
                     let mut rng = ChaCha8Rng::seed_from_u64(i as u64);
                     let plan = plan_comfort(&scene, &q, &settings.search, &mut rng);
                     if let Ok(plan) = &plan {
@@ -841,7 +811,8 @@ mod tests {
             candidate,
             settings.weights,
             ComfortPlannerKind::Comfort,
-        );
+        )
+        .unwrap();
         let mut rng = ChaCha8Rng::seed_from_u64(2);
         let plan = plan_comfort(&scene, &q, &settings.search, &mut rng).unwrap();
         assert_feasible(&scene, &q, &plan);
@@ -856,7 +827,7 @@ mod tests {
         let grasps = bench.grasps_for(&settings, &object, &operations).unwrap();
         let (op, candidate) = (&operations[0], grasps[0].as_ref().unwrap());
         let run = |planner| {
-            let q = query(op, candidate, settings.weights, planner);
+            let q = query(op, candidate, settings.weights, planner).unwrap();
             let mut rng = ChaCha8Rng::seed_from_u64(3);
             plan_comfort(&scene, &q, &settings.search, &mut rng).unwrap()
         };
@@ -884,7 +855,7 @@ mod tests {
             muscular: f64::NAN,
             peripersonal: 1.0,
         };
-        let q = query(&operations[0], candidate, nan, ComfortPlannerKind::Comfort);
+        let q = query(&operations[0], candidate, nan, ComfortPlannerKind::Comfort).unwrap();
         let error = plan_comfort(&scene, &q, &settings.search, &mut rng).unwrap_err();
         assert!(matches!(error, ComfortError::Invalid { .. }), "{error}");
         // A 1.2 m person who must stay 1.6-2.0 m in front of Baxter cannot reach the board.
@@ -906,7 +877,8 @@ mod tests {
             candidate,
             settings.weights,
             ComfortPlannerKind::Comfort,
-        );
+        )
+        .unwrap();
         let error = plan_comfort(&scene, &q, &quick, &mut rng).unwrap_err();
         assert!(matches!(error, ComfortError::Infeasible(_)), "{error}");
         assert!(error.to_string().contains("1.20 m"));
@@ -917,6 +889,38 @@ mod tests {
         let svg = curve_svg(&[Some((10.0, 2.0)), None, Some((20.0, 5.0))]);
         assert_eq!(svg.matches("<polyline").count(), 2);
         assert!(svg.contains("f3"));
+    }
+
+    #[test]
+    fn only_grasps_held_in_the_air_can_be_moved_for_comfort() {
+        use crate::graph::{ArmContact, ArmState};
+        let grasp = ArmState {
+            contact: ArmContact::Grasp(nalgebra::Isometry3::identity()),
+            joints: Some([0.0; 7]),
+        };
+        let held = Candidate {
+            id: "held".into(),
+            object_pose: nalgebra::Isometry3::identity(),
+            left: grasp,
+            right: ArmState::FREE,
+            environment: Vec::new(),
+        };
+        assert!(HeldGrasps::of_candidate(&held).unwrap().right.is_none());
+        let pressed = Candidate {
+            right: ArmState {
+                contact: ArmContact::Press(nalgebra::Isometry3::identity()),
+                ..grasp
+            },
+            ..held.clone()
+        };
+        let free = Candidate {
+            left: ArmState::FREE,
+            ..held.clone()
+        };
+        for bad in [pressed, free] {
+            let error = HeldGrasps::of_candidate(&bad).unwrap_err();
+            assert!(matches!(error, ComfortError::Invalid { .. }), "{error}");
+        }
     }
 
     #[test]
