@@ -205,13 +205,7 @@ impl Bench {
             mass: settings.person.mass,
             ..Person::average()
         };
-
-        let human = HumanArm::new(
-            &person,
-            &HumanModelSettings::bundled().map_err(comfort_error)?,
-            &HumanStrength::bundled().map_err(comfort_error)?,
-        )
-        .map_err(comfort_error)?;
+        let human = bundled_arm(&person)?;
         Ok(Self {
             model: RobotModel::baxter()?,
             allowed: AllowedCollisions::from_yaml_str(BAXTER_ALLOWED)?,
@@ -221,15 +215,7 @@ impl Bench {
 
     /// The comfort scene of `object`.
     pub fn scene(&self, object: &ObjectDescription) -> Result<ComfortScene, ExperimentError> {
-        ComfortScene::new(
-            &self.model,
-            &self.allowed,
-            self.human.clone(),
-            object,
-            GripLimits::thesis(),
-            CheckOptions::default(),
-        )
-        .map_err(comfort_error)
+        self.scene_with(self.human.clone(), object)
     }
 
     /// The comfort scene of `object` for another person than the bench's.
@@ -238,12 +224,14 @@ impl Bench {
         person: &Person,
         object: &ObjectDescription,
     ) -> Result<ComfortScene, ExperimentError> {
-        let human = HumanArm::new(
-            person,
-            &HumanModelSettings::bundled().map_err(comfort_error)?,
-            &HumanStrength::bundled().map_err(comfort_error)?,
-        )
-        .map_err(comfort_error)?;
+        self.scene_with(bundled_arm(person)?, object)
+    }
+
+    fn scene_with(
+        &self,
+        human: HumanArm,
+        object: &ObjectDescription,
+    ) -> Result<ComfortScene, ExperimentError> {
         ComfortScene::new(
             &self.model,
             &self.allowed,
@@ -281,6 +269,16 @@ impl Bench {
             .map(|op| first_stable(&chains, &candidates, object, op))
             .collect()
     }
+}
+
+/// The arm of `person` with the repository's body model and strength data.
+fn bundled_arm(person: &Person) -> Result<HumanArm, ExperimentError> {
+    HumanArm::new(
+        person,
+        &HumanModelSettings::bundled().map_err(comfort_error)?,
+        &HumanStrength::bundled().map_err(comfort_error)?,
+    )
+    .map_err(comfort_error)
 }
 
 fn comfort_error(e: ComfortError) -> ExperimentError {
