@@ -158,8 +158,14 @@ impl TestNode {
         }
     }
 
-    fn node(&mut self) -> &mut ros2_client::Node {
+    /// The node, to create other endpoints on.
+    pub fn node_mut(&mut self) -> &mut ros2_client::Node {
         &mut self.ros.as_mut().expect("node").node
+    }
+
+    /// The node.
+    pub fn node(&self) -> &ros2_client::Node {
+        &self.ros.as_ref().expect("node").node
     }
 
     /// A publisher on `topic`.
@@ -167,7 +173,7 @@ impl TestNode {
     where
         T: Message + fhrc_msgs::RosInterface + serde::Serialize,
     {
-        advertise(self.node(), topic).unwrap()
+        advertise(self.node_mut(), topic).unwrap()
     }
 
     /// A subscription of `topic`.
@@ -175,7 +181,7 @@ impl TestNode {
     where
         T: Message + fhrc_msgs::RosInterface + serde::de::DeserializeOwned + 'static,
     {
-        subscribe(self.node(), topic).unwrap()
+        subscribe(self.node_mut(), topic).unwrap()
     }
 
     /// Waits until `publisher` has matched a subscriber.

@@ -107,6 +107,18 @@ pub fn config_dir() -> PathBuf {
         .unwrap_or_else(|| PathBuf::from("config"))
 }
 
+/// The robot model a node loads: `setting` when it is not empty, else `urdf/baxter.urdf` beside
+/// the config directory.
+pub fn robot_urdf_path(setting: &Path) -> PathBuf {
+    if !setting.as_os_str().is_empty() {
+        return setting.to_path_buf();
+    }
+    config_dir()
+        .parent()
+        .map_or_else(|| PathBuf::from("urdf"), |root| root.join("urdf"))
+        .join("baxter.urdf")
+}
+
 /// The node's config file: `--config`, else `config/<file_name>` when it exists.
 pub fn node_config_path(explicit: Option<&Path>, file_name: &str) -> Option<PathBuf> {
     explicit

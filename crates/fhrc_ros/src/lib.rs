@@ -7,12 +7,14 @@
 //! - [`stability_client`]: `/fhrc/check_stability` for batches of any size;
 //! - [`config`]: YAML configuration with `--set key=value` overrides;
 //! - [`topics`]: typed publishers and subscriptions on absolute names;
+//! - [`execute_client`]: the action `/fhrc/execute_plan`, with feedback;
 //! - [`names`]: the topic, service and action names of the ROS graph;
 //! - [`convert`]: `fhrc_msgs` <-> `fhrc_core` conversions, with errors that name the field.
 
 pub mod bag;
 pub mod config;
 pub mod convert;
+pub mod execute_client;
 pub mod names;
 pub mod qos;
 pub mod service;

@@ -22,3 +22,9 @@ pub const MARKERS: &str = "/fhrc/markers";
 pub const PLAN_PROGRESS: &str = "/fhrc/plan_progress";
 /// OperatorCommand topic.
 pub const OPERATOR: &str = "/fhrc/operator";
+/// ExecutePlan action (baxter_bridge).
+pub const EXECUTE_PLAN: &str = "/fhrc/execute_plan";
+/// OperatorPrompt topic, transient-local: what the person is asked to do now.
+pub const OPERATOR_PROMPT: &str = "/fhrc/operator_prompt";
+/// std_msgs/Bool: `true` stops any execution at once, the robot holding where it is.
+pub const STOP: &str = "/fhrc/stop";

@@ -42,15 +42,7 @@ impl Default for Settings {
 impl Settings {
     /// The URDF path with the default applied.
     pub fn urdf_path(&self) -> PathBuf {
-        if self.urdf.as_os_str().is_empty() {
-            let config = fhrc_ros::config::config_dir();
-            config
-                .parent()
-                .map_or_else(|| PathBuf::from("urdf"), |root| root.join("urdf"))
-                .join("baxter.urdf")
-        } else {
-            self.urdf.clone()
-        }
+        fhrc_ros::config::robot_urdf_path(&self.urdf)
     }
 
     /// Checks the numbers.
