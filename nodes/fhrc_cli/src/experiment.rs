@@ -5,7 +5,8 @@ use std::process::ExitCode;
 use clap::{Args, Subcommand, ValueEnum};
 use fhrc_core::experiments::conic_vs_ideal::{Settings, format_table, run};
 use fhrc_core::experiments::{
-    CollisionFilter, GraspMode, comfort, config_changes, containment_timing, regrasps,
+    CollisionFilter, GraspMode, comfort, config_changes, containment_timing, motion_peer,
+    planning_time, regrasps,
 };
 use fhrc_core::robot::RobotModel;
 use fhrc_core::robot::collision::AllowedCollisions;
@@ -27,6 +28,56 @@ pub enum ExperimentCommand {
     /// Thesis table 7.1: muscular and peripersonal comfort of the comfort, muscular, peripersonal
     /// and random planners on 16 cuts on a circle and 9 drillings on a grid; figure 7.5 as SVG.
     Comfort(ComfortArgs),
+    /// Thesis table 5.2: StabSeq, SampInt and Connect times of Algorithm 1 for heavy and light
+    /// boards on the three task families of chapter 5, with success rates.
+    PlanningTime(PlanningTimeArgs),
+    /// Single-arm MotionPlan queries (a Baxter arm, a table, a board) planned by ours; with
+    /// --export, the queries and the results as JSON for the OMPL peer
+    /// (experiments/motion_peer/run plans them with OMPL's RRTConnect and prints both).
+    MotionPeer(MotionPeerArgs),
+}
+
+/// Options of `planning-time`.
+#[derive(Debug, Args)]
+pub struct PlanningTimeArgs {
+    /// Print the rows as JSON.
+    #[arg(long)]
+    json: bool,
+    /// Seed of every random choice.
+    #[arg(long, default_value_t = 1)]
+    seed: u64,
+    /// Random tasks per family and weight (the thesis: 100).
+    #[arg(long, default_value_t = 2)]
+    tasks: usize,
+    /// Grasp candidates sampled per task.
+    #[arg(long, default_value_t = 1200)]
+    samples: usize,
+    /// The heavy and light boards' masses, kg.
+    #[arg(long, value_delimiter = ',', default_values_t = [planning_time::HEAVY_MASS, planning_time::LIGHT_MASS])]
+    masses: Vec<f64>,
+    /// Time budget of each regrasp, s.
+    #[arg(long, default_value_t = 5.0)]
+    regrasp_budget: f64,
+    /// Time budget of all the regrasps of one task, s (then it counts as not planned).
+    #[arg(long, default_value_t = 10.0)]
+    task_budget: f64,
+}
+
+/// Options of `motion-peer`.
+#[derive(Debug, Args)]
+pub struct MotionPeerArgs {
+    /// Seed of the queries and of our planner.
+    #[arg(long, default_value_t = 1)]
+    seed: u64,
+    /// Queries.
+    #[arg(long, default_value_t = 50)]
+    queries: usize,
+    /// Time budget per query, s (both planners).
+    #[arg(long, default_value_t = 5.0)]
+    budget: f64,
+    /// Write the queries, the settings and our results to this JSON file.
+    #[arg(long)]
+    export: Option<PathBuf>,
 }
 
 /// Options of `comfort`.
@@ -156,6 +207,8 @@ pub fn run_command(command: ExperimentCommand) -> Result<ExitCode, String> {
         ExperimentCommand::ConfigChanges(args) => config_changes(&args),
         ExperimentCommand::Containment(args) => containment(&args),
         ExperimentCommand::Comfort(args) => comfort_table(&args),
+        ExperimentCommand::PlanningTime(args) => planning_time_table(&args),
+        ExperimentCommand::MotionPeer(args) => motion_peer_run(&args),
     }
 }
 
@@ -202,6 +255,43 @@ fn regrasps(args: &RegraspsArgs) -> Result<ExitCode, String> {
     print_rows(args.json, &outcome.rows, || {
         regrasps::format_table(&outcome.rows)
     })?;
+    Ok(ExitCode::SUCCESS)
+}
+
+fn planning_time_table(args: &PlanningTimeArgs) -> Result<ExitCode, String> {
+    let mut settings = planning_time::Settings {
+        seed: args.seed,
+        tasks_per_family: args.tasks,
+        ..planning_time::Settings::default()
+    };
+    settings.candidates.count = args.samples;
+    settings.regrasp.time_budget = args.regrasp_budget;
+    settings.task_budget = args.task_budget;
+    if args.masses.len() != 2 {
+        return Err("--masses: give two, heavy then light (kg)".into());
+    }
+    for (weight, mass) in settings.weights.iter_mut().zip(&args.masses) {
+        weight.mass = *mass;
+    }
+    let rows = planning_time::run(&settings).map_err(|e| e.to_string())?;
+    print_rows(args.json, &rows, || planning_time::format_table(&rows))?;
+    Ok(ExitCode::SUCCESS)
+}
+
+fn motion_peer_run(args: &MotionPeerArgs) -> Result<ExitCode, String> {
+    let mut settings = motion_peer::Settings {
+        seed: args.seed,
+        queries: args.queries,
+        ..motion_peer::Settings::default()
+    };
+    settings.rrt.time_budget = args.budget;
+    let export = motion_peer::run(&settings).map_err(|e| e.to_string())?;
+    print!("{}", motion_peer::format_ours(&export));
+    if let Some(path) = &args.export {
+        let text = serde_json::to_string_pretty(&export).map_err(|e| e.to_string())?;
+        std::fs::write(path, text).map_err(|e| format!("cannot write {}: {e}", path.display()))?;
+        println!("queries and results written to {}", path.display());
+    }
     Ok(ExitCode::SUCCESS)
 }
 

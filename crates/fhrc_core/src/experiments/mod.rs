@@ -8,6 +8,8 @@
 //!   pose by inverse kinematics, and what the grasp check (Eq. 4.2) needs of each arm (§4.2.1).
 //! - [`CollisionFilter`]: rejects sampled configurations in collision.
 //! - [`conic_vs_ideal`]: the effect of the conic model in the stability check (§4.4.2).
+//! - [`planning_time`]: table 5.2, the time of each layer of Algorithm 1 (§5.3.1).
+//! - [`motion_peer`]: single-arm MotionPlan queries for a comparison with OMPL's RRTConnect.
 
 mod board_grasps;
 mod collision_filter;
@@ -17,6 +19,8 @@ pub mod conic_vs_ideal;
 pub mod containment_timing;
 mod error;
 mod grasp_configurations;
+pub mod motion_peer;
+pub mod planning_time;
 pub mod regrasps;
 
 pub use board_grasps::{
