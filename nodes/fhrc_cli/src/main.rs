@@ -5,6 +5,7 @@ mod bag;
 mod check_stability;
 mod commands;
 mod experiment;
+mod launch;
 mod plan;
 mod robot;
 mod task_file;
@@ -39,6 +40,8 @@ enum Command {
     /// Record and play rosbag2 (MCAP) bags.
     #[command(subcommand)]
     Bag(bag::BagCommand),
+    /// Start the whole suite from config/launch.yaml and supervise it (no ROS install needed).
+    Launch(launch::LaunchArgs),
     /// Offline stability verdicts for the cases of a JSON file, one JSON line each (no ROS graph).
     CheckStability {
         /// The cases (format: README, "Checking stability offline").
@@ -113,6 +116,7 @@ async fn main() -> std::process::ExitCode {
         Command::Plan(args) => plan::run(&cli.node, &args).await,
         Command::Experiment(command) => experiment::run_command(command),
         Command::Bag(command) => bag::run(&cli.node, command).await,
+        Command::Launch(args) => launch::run(args).await,
         Command::CheckStability { cases, urdf } => check_stability::run(&cases, urdf.as_deref()),
     };
     match result {
