@@ -11,5 +11,6 @@ nodes:
   - name: comfort_optimiser
   - name: regrasp_planner
   - name: operation_graph_planner
-  - name: baxter_bridge
+  - name: baxter_bridge  # enables the robot when a plan arrives (as baxter_tools' enable_robot.py -e)
+    args: ["--set", "enable_robot=true"]
   - name: sim_baxter     # the simulated robot; leave it out (--without sim_baxter) on a real cell

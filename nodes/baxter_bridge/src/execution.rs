@@ -70,7 +70,7 @@ pub struct Execution {
     operator_go: bool,
     sequence: u32,
     steps_completed: u32,
-    last_feedback: Option<(usize, &'static str)>,
+    last_feedback: Option<(usize, &'static str, f32)>,
 }
 
 impl Execution {
@@ -603,22 +603,39 @@ impl Execution {
         Ok(false)
     }
 
+    /// Feedback when the stage or phase changes, or progress moved on by 5 %.
     fn emit_feedback(&mut self, tick: &mut Tick, stage: usize, phase: &'static str) {
-        if self.last_feedback != Some((stage, phase)) {
-            self.last_feedback = Some((stage, phase));
-            tick.feedback = Some(self.feedback(stage, phase));
+        let feedback = self.feedback(stage, phase);
+        let due = match self.last_feedback {
+            Some((s, p, progress)) => {
+                s != stage || p != phase || feedback.progress >= progress + 0.05
+            }
+            None => true,
+        };
+        if due {
+            self.last_feedback = Some((stage, phase, feedback.progress));
+            tick.feedback = Some(feedback);
         }
     }
 
     fn feedback(&self, stage: usize, phase: &str) -> ExecutePlanFeedback {
         let step = self.script.stages.get(stage).map_or(0, |s| s.step);
         let total = self.script.motion_time.max(1e-9);
+        let within = match self.phase {
+            Phase::Stage {
+                stage: current,
+                plan_time,
+                ..
+            } if current == stage => plan_time,
+            _ => 0.0,
+        };
         ExecutePlanFeedback {
             step: step as u32,
             total_steps: self.script.total_steps() as u32,
             operation_indices: self.script.step_operations[step].clone(),
             phase: phase.to_string(),
-            progress: (self.script.motion_time_before(stage) / total).clamp(0.0, 1.0) as f32,
+            progress: ((self.script.motion_time_before(stage) + within) / total).clamp(0.0, 1.0)
+                as f32,
         }
     }
 }

@@ -177,16 +177,16 @@ pub fn compile(plan: &ManipulationPlan, joints: &ArmJoints) -> Result<Script, Pl
             ))
         })?;
         let transition = transition_to(plan, k)?;
-        add_transition(&mut script, k, transition, previous, target, joints)?;
+        let reached = add_transition(&mut script, k, transition, previous, target, joints)?;
         script.stages.push(Stage {
             step: k,
-            action: Action::Settle(target),
+            action: Action::Settle(reached),
         });
         script.stages.push(Stage {
             step: k,
             action: Action::Prompt,
         });
-        previous = Some((index, target));
+        previous = Some((index, reached));
         if script.stages.len() > MAX_STAGES {
             return Err(bad(format!("the plan has more than {MAX_STAGES} stages")));
         }
@@ -203,7 +203,7 @@ fn configuration_positions(
         .enumerate()
         .map(|(c, configuration)| {
             let what = format!("configuration {c} ({:?})", configuration.id);
-            let positions = arm_positions(
+            let positions = named_positions(
                 &configuration.joint_names,
                 &configuration.joint_positions,
                 &what,
@@ -214,8 +214,13 @@ fn configuration_positions(
         .collect()
 }
 
-/// Positions for the 14 arm joints from named values (other joints are ignored).
-fn arm_positions(names: &[String], values: &[f64], what: &str) -> Result<ArmPositions, PlanError> {
+/// Positions for the 14 arm joints from named values: NaN for a joint not named (a free arm of a
+/// configuration); other joints are ignored.
+fn named_positions(
+    names: &[String],
+    values: &[f64],
+    what: &str,
+) -> Result<ArmPositions, PlanError> {
     if names.len() != values.len() {
         return Err(bad(format!(
             "{what}: {} joint names but {} positions",
@@ -232,6 +237,12 @@ fn arm_positions(names: &[String], values: &[f64], what: &str) -> Result<ArmPosi
             out[j] = *value;
         }
     }
+    Ok(out)
+}
+
+/// Positions for all 14 arm joints from named values (other joints are ignored).
+fn arm_positions(names: &[String], values: &[f64], what: &str) -> Result<ArmPositions, PlanError> {
+    let out = named_positions(names, values, what)?;
     match out.iter().position(|q| q.is_nan()) {
         Some(j) => Err(bad(format!("{what}: joint {} is missing", ARM_JOINTS[j]))),
         None => Ok(out),
@@ -241,7 +252,7 @@ fn arm_positions(names: &[String], values: &[f64], what: &str) -> Result<ArmPosi
 fn check_limits(positions: &ArmPositions, joints: &ArmJoints, what: &str) -> Result<(), PlanError> {
     for (j, q) in positions.iter().enumerate() {
         let limits = joints.limits(j);
-        if !limits.contains(*q) {
+        if !q.is_nan() && !limits.contains(*q) {
             return Err(bad(format!(
                 "{what}: joint {} at {q:.4} rad is outside its limits [{:.4}, {:.4}]",
                 ARM_JOINTS[j], limits.lower, limits.upper
@@ -275,7 +286,7 @@ fn add_transition(
     previous: Option<(usize, ArmPositions)>,
     target: ArmPositions,
     joints: &ArmJoints,
-) -> Result<(), PlanError> {
+) -> Result<ArmPositions, PlanError> {
     let has_motion = transition.is_some_and(|t| !t.trajectory.points.is_empty());
     if !has_motion {
         if transition.is_some_and(|t| !t.gripper_events.is_empty()) {
@@ -315,24 +326,26 @@ fn add_transition(
     }
     push_move(script, k, &path, from, path.duration());
     script.motion_time += path.duration();
-    Ok(())
+    Ok(*path.last())
 }
 
+/// A step reached without motion: the robot must be there already. Returns the positions held
+/// there (NaN for a free arm's joints at the first step: they stay where they are).
 fn add_without_motion(
     script: &mut Script,
     k: usize,
     previous: Option<(usize, ArmPositions)>,
     target: ArmPositions,
-) -> Result<(), PlanError> {
+) -> Result<ArmPositions, PlanError> {
     match previous {
         None => {
             script.stages.push(Stage {
                 step: k,
                 action: Action::CheckStart(target),
             });
-            Ok(())
+            Ok(target)
         }
-        Some((_, from)) if max_distance(&from, &target) <= END_TOLERANCE => Ok(()),
+        Some((_, from)) if max_distance(&from, &target) <= END_TOLERANCE => Ok(from),
         Some((index, _)) => Err(bad(format!(
             "step {k} changes the robot's configuration (from configuration {index}) but the plan has \
              no trajectory for it: plan with plan_motions"
@@ -368,7 +381,8 @@ fn check_near(
     Ok(())
 }
 
-/// The largest joint distance between two positions, rad.
+/// The largest joint distance between two positions, rad; joints NaN on either side (free)
+/// are skipped.
 pub fn max_distance(a: &ArmPositions, b: &ArmPositions) -> f64 {
     a.iter()
         .zip(b)

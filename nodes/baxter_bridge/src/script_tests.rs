@@ -227,3 +227,29 @@ fn bad_plans_get_errors_that_say_what_is_wrong() {
         assert!(error.0.contains(expected), "{expected:?} not in {error}");
     }
 }
+
+#[test]
+fn a_free_arm_may_be_left_out_of_a_configuration() {
+    let mut plan = two_step_plan();
+    for configuration in &mut plan.configurations {
+        configuration.joint_names.truncate(7);
+        configuration.joint_positions.truncate(7);
+    }
+    let script = compile(&plan, &joints()).unwrap();
+    let Action::Settle(reached) = &script.stages[1].action else {
+        panic!("a settle after the first motion");
+    };
+    assert!(
+        reached.iter().all(|q| q.is_finite()),
+        "the trajectory's end gives the free arm"
+    );
+    plan.transitions.remove(0);
+    let script = compile(&plan, &joints()).unwrap();
+    let Action::CheckStart(start) = &script.stages[0].action else {
+        panic!("a start check");
+    };
+    assert!(
+        start[0].is_finite() && start[7].is_nan(),
+        "only the named joints are checked"
+    );
+}

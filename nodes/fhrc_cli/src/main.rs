@@ -4,6 +4,7 @@
 mod bag;
 mod check_stability;
 mod commands;
+mod execute;
 mod experiment;
 mod launch;
 mod plan;

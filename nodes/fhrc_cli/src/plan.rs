@@ -82,6 +82,10 @@ pub struct PlanArgs {
     /// comfort_optimiser node; thesis chapter 7).
     #[arg(long)]
     pub comfort: bool,
+    /// Plan every transition's motion: joint trajectories for both arms and gripper events (in-air
+    /// regrasps need the regrasp_planner node; thesis Algorithms 1 and 2).
+    #[arg(long, conflicts_with = "comfort")]
+    pub motions: bool,
     /// The person's height (m) for --comfort (with --mass; default: the optimiser's person).
     #[arg(long, requires = "mass")]
     pub height: Option<f64>,
@@ -100,6 +104,9 @@ pub struct PlanArgs {
     /// Seconds to wait for the plan.
     #[arg(long, default_value_t = 120.0)]
     pub timeout: f64,
+    /// Running the plan on the robot (`--execute` plans the motions too).
+    #[command(flatten)]
+    pub run: crate::execute::ExecuteArgs,
 }
 
 /// The task the picture needs: its object and modelled operations.
@@ -153,7 +160,16 @@ pub async fn run(args: &NodeArgs, plan: &PlanArgs) -> Result<ExitCode, String> {
     ros.shutdown().await;
     let reply =
         reply.map_err(|e| format!("{}: {e}: is operation_graph_planner running?", names::PLAN))?;
-    report(&reply, plan, view.transpose()?)
+    let code = report(&reply, plan, view.transpose()?)?;
+    if !plan.run.execute || reply.error_code != Response::ERROR_NONE {
+        return Ok(code);
+    }
+    let result = crate::execute::run(args, reply.plan, &plan.run).await?;
+    Ok(if result.error_code == 0 {
+        ExitCode::SUCCESS
+    } else {
+        ExitCode::from(1)
+    })
 }
 
 fn request_options(plan: &PlanArgs) -> Request {
@@ -173,6 +189,7 @@ fn request_options(plan: &PlanArgs) -> Request {
         seed: plan.seed,
         timeout: plan.timeout,
         optimise_comfort: plan.comfort,
+        plan_motions: plan.motions || plan.run.execute,
         person: person(plan),
         ..Default::default()
     }
@@ -304,10 +321,11 @@ fn print_plan(reply: &Response) {
             format!("q{}", t.from_step + 1)
         };
         println!(
-            "  {from} -> q{}: {} gripper moves, {} contact changes",
+            "  {from} -> q{}: {} gripper moves, {} contact changes{}",
             t.to_step + 1,
             t.gripper_moves,
-            t.contact_changes
+            t.contact_changes,
+            motion_summary(t)
         );
     }
     let layers: Vec<String> = plan
@@ -322,6 +340,20 @@ fn print_plan(reply: &Response) {
         plan.configuration_changes,
         layers.join(", ")
     );
+}
+
+/// ", motion 4.2 s (43 points, 2 gripper events)" for a transition with a trajectory.
+fn motion_summary(t: &fhrc_msgs::msg::Transition) -> String {
+    let Some(last) = t.trajectory.points.last() else {
+        return String::new();
+    };
+    let seconds =
+        f64::from(last.time_from_start.sec) + f64::from(last.time_from_start.nanosec) * 1e-9;
+    format!(
+        ", motion {seconds:.1} s ({} points, {} gripper events)",
+        t.trajectory.points.len(),
+        t.gripper_events.len()
+    )
 }
 
 /// The plan's picture: its configurations as candidates, its steps as a sequence.
