@@ -4,18 +4,25 @@ use std::sync::{Mutex, MutexGuard};
 use std::time::Duration;
 
 use fhrc_core::graph::ArmChains;
+use fhrc_core::regrasp::{
+    ContactTransitionScene, NEUTRAL_ARM, TrajectorySpec, ValidationSettings, concat, full_joints,
+    validate_trajectory_around,
+};
 use fhrc_core::robot::RobotModel;
+use fhrc_core::robot::collision::{AllowedCollisions, Environment};
 use fhrc_core::stability::{CheckOptions, GripLimits, check_contacts, check_grasp};
 use fhrc_core::task::{
     ModelledOperation, ObjectDescription, OperationLibrary, TaskPattern, model_task,
 };
-use fhrc_msgs::msg::ManipulationPlan;
+use fhrc_msgs::msg::{Configuration, ManipulationPlan};
 use fhrc_msgs::srv::{PlanTaskRequest as Request, PlanTaskResponse as Response};
-use fhrc_ros::convert::{BaxterArms, candidate_from_msg, task_to_msg};
+use fhrc_ros::convert::{
+    BaxterArms, candidate_from_msg, pose_from_msg, task_to_msg, trajectory_from_msg,
+};
 use fhrc_ros::service::{CallOptions, call, create_client};
 use fhrc_ros::{RosNode, names};
 use fhrc_system_tests::ros::{TaskClient, node_args};
-use fhrc_system_tests::{NodeProcess, fresh_domain, require_isolation};
+use fhrc_system_tests::{NodeProcess, fresh_domain, require_isolation, workspace_root};
 use ros2_client::Client;
 
 /// One suite at a time: each test's planning keeps both cores busy, and a second suite starting
@@ -407,4 +414,222 @@ async fn comfort_moves_each_step_to_a_stable_pose_for_the_person() {
     }
     planner.close().await;
     suite.stop();
+}
+
+/// The chapter-6 motion scene of `object` (the independent checker's collision model).
+fn motion_scene(object: &ObjectDescription, environment: &str) -> ContactTransitionScene {
+    let read = |path: &str| std::fs::read_to_string(workspace_root().join(path)).unwrap();
+    let allowed =
+        AllowedCollisions::from_yaml_str(&read("config/robot/baxter_allowed_collisions.yaml"))
+            .unwrap();
+    let environment = if environment.is_empty() {
+        fhrc_core::experiments::CollisionFilter::empty_environment()
+    } else {
+        Environment::from_yaml_str(&read(&format!("config/environments/{environment}.yaml")))
+            .unwrap()
+    };
+    let model = RobotModel::baxter().unwrap();
+    ContactTransitionScene::new(&model, &allowed, &environment, object, 0.0).unwrap()
+}
+
+/// The 14 joints of a configuration message, a free arm at the neutral pose.
+fn configuration_joints(msg: &Configuration) -> [f64; 14] {
+    let arms = BaxterArms::new(&RobotModel::baxter().unwrap()).unwrap();
+    let candidate = candidate_from_msg(msg, "configuration", &arms).unwrap();
+    full_joints(&candidate)
+}
+
+/// Every transition carries a trajectory that starts at its `from` configuration (the neutral
+/// pose for the first), ends at its `to` configuration, has its gripper events at its points, and
+/// passes the independent checker with the object where the `from` configuration has it. Returns
+/// the trajectories' durations, s.
+fn assert_executable_motions(plan: &ManipulationPlan, scene: &ContactTransitionScene) -> Vec<f64> {
+    assert_eq!(plan.transitions.len(), plan.steps.len(), "from_start first");
+    assert!(plan.transitions[0].from_start);
+    let mut durations = Vec::new();
+    for (k, t) in plan.transitions.iter().enumerate() {
+        let names = &t.trajectory.joint_names;
+        assert_eq!(names.len(), 14);
+        assert_eq!(
+            (names[0].as_str(), names[13].as_str()),
+            ("left_s0", "right_w2")
+        );
+        let trajectory = trajectory_from_msg(&t.trajectory, "trajectory").unwrap();
+        let to = &plan.configurations[t.to_step as usize];
+        let (from_joints, object) = if t.from_start {
+            (concat(&NEUTRAL_ARM, &NEUTRAL_ARM), to)
+        } else {
+            let from = &plan.configurations[t.from_step as usize];
+            (configuration_joints(from), from)
+        };
+        let close =
+            |a: &[f64; 14], b: &[f64; 14]| a.iter().zip(b).all(|(x, y)| (x - y).abs() < 1e-3);
+        let (first, last) = (&trajectory.points[0], trajectory.points.last().unwrap());
+        assert!(
+            close(&first.positions, &from_joints),
+            "transition {k} start"
+        );
+        assert!(
+            close(&last.positions, &configuration_joints(to)),
+            "transition {k} end"
+        );
+        for e in &t.gripper_events {
+            assert!(
+                t.trajectory
+                    .points
+                    .iter()
+                    .any(|p| p.time_from_start == e.time_from_start)
+            );
+        }
+        let spec = TrajectorySpec {
+            checker: scene.checker(true, true),
+            joint_names: names.clone(),
+            rest: scene.rest().to_vec(),
+            held: None,
+            // The reply has a point every 0.1 s (0.4 s at most for long plans); the follower interpolates.
+            settings: ValidationSettings {
+                max_period: 0.5,
+                ..ValidationSettings::default()
+            },
+        };
+        let pose = pose_from_msg(&object.object_pose, "object_pose").unwrap();
+        if let Err(e) = validate_trajectory_around(&trajectory, &spec, &pose) {
+            panic!("transition {k}: {e}");
+        }
+        durations.push(trajectory.duration());
+    }
+    durations
+}
+
+/// Plans `pattern` on `environment` with environment contacts and motions, checks every motion
+/// and returns the reply and the time it took, s.
+async fn plan_contact_motions(pattern: &str, environment: &str, samples: u32) -> (Response, f64) {
+    let suite = Suite::start();
+    let core_task = task(pattern, 0, "contact-motions");
+    let modelled = model_task(&core_task, &OperationLibrary::thesis()).unwrap();
+    let planner = Planner::connect(suite.domain);
+    let request = Request {
+        use_inline_task: true,
+        task: task_to_msg(&core_task, Default::default()),
+        contact_mode: Request::CONTACTS_ENVIRONMENT,
+        environment: environment.into(),
+        sample_count: samples,
+        seed: 2,
+        plan_motions: true,
+        ..Default::default()
+    };
+    let started = std::time::Instant::now();
+    let reply = planner.plan(request).await;
+    let elapsed = started.elapsed().as_secs_f64();
+    assert_eq!(
+        reply.error_code,
+        Response::ERROR_NONE,
+        "{}\n{}",
+        reply.message,
+        suite.output()
+    );
+    assert_covers_in_order_with_start(&reply.plan, modelled.operations.len());
+    assert_stable(&reply.plan, &core_task.object, &modelled.operations);
+    let scene = motion_scene(&core_task.object, environment);
+    let durations = assert_executable_motions(&reply.plan, &scene);
+    let bytes = fhrc_ros::service::cdr_size(&reply);
+    eprintln!(
+        "{pattern} with motions: {elapsed:.2} s, {} transitions, durations {durations:.1?} s, reply {bytes} bytes, layers {:?} {:.2?}; {}",
+        reply.plan.transitions.len(),
+        reply.plan.layer_names,
+        reply.plan.layer_times,
+        reply.message
+    );
+    assert!(bytes <= fhrc_ros::service::MAX_REPLY_BYTES);
+    planner.close().await;
+    suite.stop();
+    (reply, elapsed)
+}
+
+#[tokio::test(flavor = "multi_thread")]
+async fn a_circular_cut_on_the_table_is_planned_with_executable_motions() {
+    let (reply, _) = plan_contact_motions("circular_cut", "flat_table", 144).await;
+    assert!(reply.plan.layer_names.iter().any(|n| n == "motions"));
+}
+
+#[tokio::test(flavor = "multi_thread")]
+async fn a_grasps_only_plan_gets_its_regrasps_from_the_regrasp_planner() {
+    let suite = Suite::start_with(&["regrasp_planner"]);
+    // A light board (thesis Fig. 5.11): released and regrasped where it is. With the pattern's
+    // 0.5 kg board the regrasp planner finds no stable manifold intersection for most links.
+    let mut core_task = task("drilling_grid", 0, "grid-motions");
+    core_task.object.mass = 0.1;
+    let modelled = model_task(&core_task, &OperationLibrary::thesis()).unwrap();
+    let planner = Planner::connect(suite.domain);
+    let request = Request {
+        use_inline_task: true,
+        task: task_to_msg(&core_task, Default::default()),
+        sample_count: 1000,
+        seed: 3,
+        plan_motions: true,
+        ..Default::default()
+    };
+    let started = std::time::Instant::now();
+    let reply = planner.plan(request).await;
+    let elapsed = started.elapsed().as_secs_f64();
+    assert_eq!(
+        reply.error_code,
+        Response::ERROR_NONE,
+        "{}\n{}",
+        reply.message,
+        suite.output()
+    );
+    assert_covers_in_order_with_start(&reply.plan, modelled.operations.len());
+    assert_stable(&reply.plan, &core_task.object, &modelled.operations);
+    let scene = motion_scene(&core_task.object, "");
+    let durations = assert_executable_motions(&reply.plan, &scene);
+    assert!(reply.plan.regrasp_count > 0, "{}", reply.message);
+    assert!(
+        reply.plan.transitions[1..]
+            .iter()
+            .all(|t| !t.gripper_events.is_empty())
+    );
+    eprintln!(
+        "drilling grid with motions: {elapsed:.2} s, {} transitions, durations {durations:.1?} s, reply {} bytes; {}",
+        reply.plan.transitions.len(),
+        fhrc_ros::service::cdr_size(&reply),
+        reply.message
+    );
+    planner.close().await;
+    suite.stop();
+}
+
+#[tokio::test(flavor = "multi_thread")]
+async fn grasp_motions_without_the_regrasp_planner_are_a_clear_error() {
+    let suite = Suite::start();
+    let planner = Planner::connect(suite.domain);
+    let request = Request {
+        use_inline_task: true,
+        task: task_to_msg(&task("random_puncturing", 4, "p"), Default::default()),
+        sample_count: 200,
+        plan_motions: true,
+        ..Default::default()
+    };
+    let reply = planner.plan(request).await;
+    assert_eq!(reply.error_code, Response::ERROR_SERVICE_UNAVAILABLE);
+    assert!(
+        reply.message.contains("regrasp_planner"),
+        "{}",
+        reply.message
+    );
+    planner.close().await;
+    suite.stop();
+}
+
+/// Every operation covered in order; one transition per step, from the start first.
+fn assert_covers_in_order_with_start(plan: &ManipulationPlan, operations: usize) {
+    let covered: Vec<u32> = plan
+        .steps
+        .iter()
+        .flat_map(|s| s.operation_indices.clone())
+        .collect();
+    assert_eq!(covered, (0..operations as u32).collect::<Vec<_>>());
+    for (k, t) in plan.transitions.iter().enumerate().skip(1) {
+        assert_eq!((t.from_step, t.to_step), (k as u32 - 1, k as u32));
+    }
 }

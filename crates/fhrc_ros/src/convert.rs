@@ -4,8 +4,10 @@ pub mod candidate;
 pub mod geometry;
 pub mod stability;
 pub mod task;
+pub mod trajectory;
 
 pub use candidate::*;
 pub use geometry::*;
 pub use stability::*;
 pub use task::*;
+pub use trajectory::*;

@@ -160,3 +160,14 @@ where
         timeout: options.attempt_timeout,
     })
 }
+
+/// The size of `message` in CDR (little endian), bytes: what a reply costs on the wire before the
+/// DDS headers. Replies beyond about 64 KB do not reach ros2-client 0.12 clients (they would need
+/// DDS fragmentation), so nodes that answer with long trajectories measure them.
+pub fn cdr_size<T: serde::Serialize>(message: &T) -> usize {
+    cdr_encoding::to_vec::<T, byteorder::LittleEndian>(message).map_or(usize::MAX, |b| b.len())
+}
+
+/// The largest reply a node sends, bytes: below the ~64 KB that ros2-client 0.12 still delivers,
+/// with a margin for the DDS-RPC headers.
+pub const MAX_REPLY_BYTES: usize = 60_000;

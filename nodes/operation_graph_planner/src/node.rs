@@ -16,7 +16,7 @@ use fhrc_msgs::srv::{
     PlanTaskRequest as Request, PlanTaskResponse as Response,
 };
 use fhrc_msgs::visualization_msgs::MarkerArray;
-use fhrc_ros::convert::{modelled_operation_to_msg, object_to_msg};
+use fhrc_ros::convert::{Thinning, modelled_operation_to_msg, object_to_msg};
 use fhrc_ros::service::{CallError, CallOptions, call};
 use fhrc_ros::stability_client::{DEFAULT_MAX_ENTRIES, check_stability_batched};
 use fhrc_ros::startup::{NodeLog, StartError, entity_error, shutdown_signal};
@@ -25,9 +25,13 @@ use fhrc_ros::{NodeArgs, RosNode, config, names, qos, service};
 use ros2_client::{Client, Node, Publisher, Server, Subscription};
 
 use crate::comfort_steps;
+use crate::motions::neutral_start;
 use crate::plan_msg::{PlanParts, PlannedTransition, plan_markers, plan_to_msg};
-use crate::planning::{Failure, PlanInput, Planning};
+use crate::planning::{ContactMode, Failure, PlanInput, Planned, Planning};
 use crate::settings::Settings;
+
+mod motion_run;
+use motion_run::MotionProblem;
 
 struct Endpoints {
     tasks: Subscription<ModelledTask>,
@@ -190,15 +194,17 @@ impl<'a> PlanRun<'a> {
         }
         let input = self.planning.input(request, tasks.get(&request.task_id))?;
         self.task_id = input.task_id.clone();
-        self.require_services(request).await?;
+        check_motion_options(request, &input)?;
+        self.require_services(request, &input).await?;
         let environment = self.environment(&input)?;
         self.progress(
             "candidates",
             0.05,
             &format!("sampling {} candidate configurations", input.samples),
         );
+        let obstacles = environment.clone();
         let (candidates, cached) = self
-            .blocking(&input, move |p, i| p.cached_candidates(i, &environment))
+            .blocking(&input, move |p, i| p.cached_candidates(i, &obstacles))
             .await?;
         self.layer(if cached {
             "candidates (cached)"
@@ -214,19 +220,44 @@ impl<'a> PlanRun<'a> {
                 input.operations.len()
             ),
         );
-        let table = self.stability(&input, &candidates).await?;
+        let mut table = self.stability(&input, &candidates).await?;
+        if request.plan_motions && input.mode == ContactMode::Grasps {
+            let (held, set) = (table.clone(), Arc::clone(&candidates));
+            table = self
+                .blocking(&input, move |p, i| p.holding_under_gravity(i, &held, &set))
+                .await?;
+        }
         self.layer("stability");
         let mut all = candidates.to_vec();
         let start = input.start.clone().map(|s| {
             all.push(s);
             all.len() - 1
         });
+        let entry = (request.plan_motions && start.is_none()).then(|| {
+            all.push(neutral_start(all[0].object_pose));
+            all.len() - 1
+        });
         let keys = ContactKeys::new(&all, None);
         self.progress("operation_graph", 0.7, "searching the operation graph");
-        let planned = self.planning.sequence(&input, &table, &keys, |_, _| {
-            Ok(Some(PlannedTransition::default()))
-        })?;
-        self.layer("operation_graph");
+        let planned = if request.plan_motions {
+            let problem = MotionProblem {
+                input: &input,
+                table: &table,
+                keys: &keys,
+                all: &all,
+                entry,
+                environment: &environment,
+            };
+            let (planned, motion_time) = self.motion_sequence(&problem).await?;
+            self.split_layer("operation_graph", "motions", motion_time);
+            planned
+        } else {
+            let planned = self.planning.sequence(&input, &table, &keys, |_, _| {
+                Ok(Some(PlannedTransition::default()))
+            })?;
+            self.layer("operation_graph");
+            planned
+        };
         let notes = notes(&planned);
         let sequence = planned.sequence;
         let (from_start, transitions) =
@@ -240,13 +271,18 @@ impl<'a> PlanRun<'a> {
             task_id: &input.task_id,
             candidates: &all,
             keys: &keys,
-            start,
+            start: start.or(entry),
             operations: &input.operations,
-            transitions,
+            transitions: &transitions,
+            thinning: self.thinning(self.planning.settings.reply_period),
             from_start,
             layers: std::mem::take(&mut self.layers),
         };
-        let mut plan = plan_to_msg(&sequence, parts, self.planning.arms());
+        let mut plan = if request.plan_motions {
+            self.fitting_plan(&sequence, parts)?
+        } else {
+            plan_to_msg(&sequence, parts, self.planning.arms())
+        };
         let comfort = if request.optimise_comfort {
             self.progress("comfort", 0.85, "optimising the person's comfort");
             let note = self.optimise_comfort(&mut plan, &input, request).await?;
@@ -355,10 +391,11 @@ impl<'a> PlanRun<'a> {
     }
 
     /// A clear error when motions or comfort are asked for and their service is not running.
-    async fn require_services(&self, request: &Request) -> Result<(), Failure> {
+    async fn require_services(&self, request: &Request, input: &PlanInput) -> Result<(), Failure> {
         let wait =
             Duration::from_secs_f64(self.planning.settings.discovery_timeout.clamp(0.0, 60.0));
         if request.plan_motions
+            && input.mode == ContactMode::Grasps
             && tokio::time::timeout(wait, self.endpoints.regrasp.wait_for_service(self.node))
                 .await
                 .is_err()
@@ -366,7 +403,7 @@ impl<'a> PlanRun<'a> {
             return Err((
                 Response::ERROR_SERVICE_UNAVAILABLE,
                 format!(
-                    "plan_motions needs {} (the regrasp_planner node), which is not running",
+                    "plan_motions with grasps only needs {} (the regrasp_planner node), which is not running",
                     names::PLAN_REGRASP
                 ),
             ));
@@ -384,13 +421,61 @@ impl<'a> PlanRun<'a> {
                 ),
             ));
         }
-        if request.plan_motions {
-            return Err((
-                Response::ERROR_SERVICE_UNAVAILABLE,
-                "motion planning through the plan service is not implemented yet".into(),
-            ));
-        }
         Ok(())
+    }
+
+    fn thinning(&self, period: f64) -> Thinning {
+        Thinning {
+            period,
+            max_points: usize::MAX,
+            accelerations: false,
+        }
+    }
+
+    /// The plan message with its trajectories thinned to a point every `reply_period` (and at
+    /// each gripper event), the period doubled up to `max_reply_period` while the reply is over
+    /// `max_reply_bytes`; an error saying so when it still is.
+    fn fitting_plan(
+        &self,
+        sequence: &fhrc_core::graph::StableSequence,
+        parts: PlanParts<'_>,
+    ) -> Result<ManipulationPlan, Failure> {
+        let settings = &self.planning.settings;
+        let mut period = settings.reply_period;
+        loop {
+            let thinned = PlanParts {
+                thinning: self.thinning(period),
+                layers: parts.layers.clone(),
+                ..parts
+            };
+            let plan = plan_to_msg(sequence, thinned, self.planning.arms());
+            let bytes = reply_size(&plan);
+            if bytes <= settings.max_reply_bytes {
+                self.log.info(&format!(
+                    "plan with motions: {bytes} bytes, a point every {period} s"
+                ));
+                return Ok(plan);
+            }
+            if period * 2.0 > settings.max_reply_period + 1e-9 {
+                return Err((
+                    Response::ERROR_INTERNAL,
+                    format!(
+                        "the plan with motions would be a {bytes}-byte reply even with a point every {period} s; replies over {} bytes do not arrive over ros2-client 0.12: plan fewer operations per request",
+                        settings.max_reply_bytes
+                    ),
+                ));
+            }
+            period *= 2.0;
+        }
+    }
+
+    /// Records `first` as the time since the last layer minus `seconds`, and `second` as `seconds`.
+    fn split_layer(&mut self, first: &str, second: &str, seconds: f64) {
+        let total = self.clock.elapsed().as_secs_f64();
+        self.layers
+            .push((first.to_owned(), (total - seconds).max(0.0)));
+        self.layers.push((second.to_owned(), seconds));
+        self.clock = Instant::now();
     }
 
     fn environment(&self, input: &PlanInput) -> Result<Environment, Failure> {
@@ -473,7 +558,7 @@ impl<'a> PlanRun<'a> {
     }
 }
 
-fn notes<T>(planned: &crate::planning::Planned<T>) -> String {
+fn notes<T>(planned: &Planned<T>) -> String {
     let mut notes = String::new();
     if planned.removed_links > 0 {
         notes += &format!(
@@ -488,6 +573,32 @@ fn notes<T>(planned: &crate::planning::Planned<T>) -> String {
         );
     }
     notes
+}
+
+/// plan_motions needs the transition loop (min-changes) and configurations that stay put (not
+/// moved for comfort afterwards).
+fn check_motion_options(request: &Request, input: &PlanInput) -> Result<(), Failure> {
+    if !request.plan_motions {
+        return Ok(());
+    }
+    if input.planner != fhrc_core::graph::PlannerKind::MinChanges {
+        return Err((
+            Response::ERROR_BAD_REQUEST,
+            "plan_motions needs planner PLANNER_MIN_CHANGES (the transition loop of Algorithms 1 and 2)".into(),
+        ));
+    }
+    if request.optimise_comfort {
+        return Err((
+            Response::ERROR_BAD_REQUEST,
+            "plan_motions with optimise_comfort is not supported: the comfort poses would need new motions".into(),
+        ));
+    }
+    Ok(())
+}
+
+/// The CDR size of the reply carrying `plan`, with room for its message.
+fn reply_size(plan: &ManipulationPlan) -> usize {
+    fhrc_ros::service::cdr_size(plan) + 1024
 }
 
 fn unavailable(service: &str, node: &str, error: &CallError) -> Failure {

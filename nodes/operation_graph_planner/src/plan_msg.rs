@@ -1,5 +1,6 @@
 //! The reply's ManipulationPlan and the RViz markers of a plan.
 use fhrc_core::graph::{Candidate, ContactKeys, LinkWeight, StableSequence};
+use fhrc_core::regrasp::TransitionMotion;
 use fhrc_core::stability::Side;
 use fhrc_core::task::ModelledOperation;
 use fhrc_msgs::builtin_interfaces::Duration;
@@ -7,16 +8,18 @@ use fhrc_msgs::geometry_msgs::Vector3;
 use fhrc_msgs::msg::{GripperEvent, ManipulationPlan, PlanStep, Transition};
 use fhrc_msgs::std_msgs::{ColorRGBA, Header};
 use fhrc_msgs::visualization_msgs::{Marker, MarkerArray};
-use fhrc_ros::convert::{BaxterArms, candidate_to_msg, point_to_msg, pose_to_msg};
+use fhrc_ros::convert::{
+    BaxterArms, Thinning, bimanual_joint_names, candidate_to_msg, gripper_event_to_msg,
+    point_to_msg, pose_to_msg, trajectory_to_msg,
+};
 use nalgebra::{Point3, Vector3 as V3};
 
-/// A planned transition: its gripper events and trajectory (empty when motions are not planned).
+/// A planned transition: its motion for both arms with the gripper events, when motions are
+/// planned.
 #[derive(Debug, Clone, Default)]
 pub struct PlannedTransition {
-    /// The trajectory for both arms.
-    pub trajectory: fhrc_msgs::trajectory_msgs::JointTrajectory,
-    /// Gripper open and close events along it.
-    pub gripper_events: Vec<GripperEvent>,
+    /// The trajectory and its gripper events, timed at 100 Hz (thinned for the reply).
+    pub motion: Option<TransitionMotion>,
 }
 
 /// What goes into the plan message besides the sequence.
@@ -32,7 +35,9 @@ pub struct PlanParts<'a> {
     /// The operations, for the instructions.
     pub operations: &'a [ModelledOperation],
     /// Transitions in execution order (from the start first when `from_start`).
-    pub transitions: Vec<PlannedTransition>,
+    pub transitions: &'a [PlannedTransition],
+    /// How their trajectories are thinned for the reply.
+    pub thinning: Thinning,
     /// Whether the first transition leaves the start configuration.
     pub from_start: bool,
     /// Planning layers and their times, s.
@@ -73,7 +78,8 @@ pub fn plan_to_msg(
             ..Default::default()
         });
     }
-    let mut planned = parts.transitions.into_iter();
+    let mut planned = parts.transitions.iter();
+    let names = bimanual_joint_names(arms);
     let mut pairs: Vec<(Option<usize>, usize, usize, usize)> = Vec::new();
     if let (Some(start), true) = (parts.start, parts.from_start) {
         pairs.push((None, 0, start, steps[0].candidate));
@@ -82,11 +88,16 @@ pub fn plan_to_msg(
         pairs.push((Some(k - 1), k, steps[k - 1].candidate, steps[k].candidate));
     }
     for (from_step, to_step, a, b) in pairs {
-        let motion = planned.next().unwrap_or_default();
-        let gripper_events = if motion.gripper_events.is_empty() {
-            gripper_events(&parts.candidates[a], &parts.candidates[b])
-        } else {
-            motion.gripper_events
+        let motion = planned.next().and_then(|p| p.motion.as_ref());
+        let (trajectory, gripper_events) = match motion {
+            Some(m) => (
+                trajectory_to_msg(&m.trajectory, &m.events, &names, &parts.thinning),
+                m.events.iter().map(gripper_event_to_msg).collect(),
+            ),
+            None => (
+                Default::default(),
+                gripper_events(&parts.candidates[a], &parts.candidates[b]),
+            ),
         };
         plan.transitions.push(Transition {
             from_step: from_step.map_or(to_step as u32, |s| s as u32),
@@ -94,7 +105,7 @@ pub fn plan_to_msg(
             from_start: from_step.is_none(),
             gripper_moves: parts.keys.changes(LinkWeight::GripperMoves, a, b),
             contact_changes: parts.keys.changes(LinkWeight::ContactChanges, a, b),
-            trajectory: motion.trajectory,
+            trajectory,
             gripper_events,
         });
     }

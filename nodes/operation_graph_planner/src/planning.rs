@@ -3,9 +3,13 @@
 //! planners over the stability table (Algorithms 1 and 2, tables 5.1 and 6.1).
 use fhrc_core::graph::contact_candidates::contact_candidates;
 use fhrc_core::graph::{
-    Candidate, ContactKeys, GraphError, LinkWeight, OperationGraph, PlannedSequence, PlannerKind,
-    StableSequence, StableTable, TransitionLoopError, first_stable_plan, grasp_candidates,
-    greedy_plan, plan_with_transitions, random_plan,
+    ArmChains, Candidate, ContactKeys, GraphError, LinkWeight, OperationGraph, PlannedSequence,
+    PlannerKind, StableSequence, StableTable, TransitionLoopError, first_stable_plan,
+    grasp_candidates, greedy_plan, plan_with_transitions, random_plan,
+};
+use fhrc_core::regrasp::{
+    ContactTransitionScene, GravityHold, TransitionMotion, TransitionOutcome,
+    plan_contact_transition,
 };
 use fhrc_core::robot::RobotModel;
 use fhrc_core::robot::collision::{AllowedCollisions, Environment};
@@ -83,6 +87,7 @@ pub struct Planning {
     allowed: AllowedCollisions,
     library: OperationLibrary,
     cache: Mutex<Vec<(String, Arc<Vec<Candidate>>)>>,
+    motion_scene: Mutex<Option<(String, Arc<ContactTransitionScene>)>>,
 }
 
 /// Candidate sets kept for reuse: a set depends only on the object, the contact mode, the
@@ -106,6 +111,7 @@ impl Planning {
             allowed,
             library,
             cache: Mutex::new(Vec::new()),
+            motion_scene: Mutex::new(None),
         })
     }
 
@@ -274,6 +280,97 @@ impl Planning {
                 .collect(),
             use_containment: input.mode == ContactMode::Environment,
             ..Default::default()
+        }
+    }
+
+    /// The operation graph of the min-changes planner (with the start's first link weights, when
+    /// given), for the transition loop of plan_motions.
+    pub fn min_changes_graph(
+        &self,
+        input: &PlanInput,
+        table: &StableTable,
+        keys: &ContactKeys,
+    ) -> Result<OperationGraph, Failure> {
+        let start = input.start.as_ref().map(|_| table.candidates);
+        OperationGraph::build(table, keys, input.weight(), start).map_err(|e| graph_error(&e))
+    }
+
+    /// `table` without the grasp-only candidates whose grippers do not hold the object under
+    /// gravity alone (Eq. 4.2 with the weight only): a regrasp releases the operation's force, so
+    /// Algorithm 1 can only leave or reach configurations that hold the object still (thesis
+    /// §5.2.3). Blocking: one grasp LP per candidate.
+    pub fn holding_under_gravity(
+        &self,
+        input: &PlanInput,
+        table: &StableTable,
+        candidates: &[Candidate],
+    ) -> Result<StableTable, Failure> {
+        let hold = GravityHold::thesis(input.object.clone());
+        let chains =
+            ArmChains::new(&self.model).map_err(|e| (Response::ERROR_INTERNAL, e.to_string()))?;
+        let mut stable = Vec::with_capacity(table.candidates * table.operations);
+        for (c, candidate) in candidates.iter().enumerate().take(table.candidates) {
+            let holds = !candidate.is_grasp_only()
+                || chains
+                    .grasp_configuration(candidate)
+                    .ok()
+                    .and_then(|g| hold.is_stable(&g.object_pose, g.grippers).ok())
+                    .unwrap_or(false);
+            stable.extend((0..table.operations).map(|o| holds && table.is_stable(c, o)));
+        }
+        StableTable::new(table.candidates, table.operations, stable)
+            .map_err(|e| (Response::ERROR_INTERNAL, e.to_string()))
+    }
+
+    /// The motion planning scene of `input`'s object in `environment`, kept while they stay the
+    /// same (building its collision checkers takes longer than a transition).
+    pub fn motion_scene(
+        &self,
+        input: &PlanInput,
+        environment: &Environment,
+    ) -> Result<Arc<ContactTransitionScene>, Failure> {
+        let key = format!("{:?}|{:?}", input.object, input.environment);
+        let mut cached = self
+            .motion_scene
+            .lock()
+            .unwrap_or_else(std::sync::PoisonError::into_inner);
+        if let Some((k, scene)) = cached.as_ref()
+            && *k == key
+        {
+            return Ok(Arc::clone(scene));
+        }
+        let padding = self.settings.contact_transitions.padding;
+        let scene = ContactTransitionScene::new(
+            &self.model,
+            &self.allowed,
+            environment,
+            &input.object,
+            padding,
+        )
+        .map_err(|e| (Response::ERROR_INTERNAL, format!("the motion scene: {e}")))?;
+        let scene = Arc::new(scene);
+        *cached = Some((key, Arc::clone(&scene)));
+        Ok(scene)
+    }
+
+    /// PlanTransition of Algorithm 2 in-process (blocking): `None` when the transition is
+    /// infeasible (with the reason), so that its link is removed.
+    pub fn contact_transition(
+        &self,
+        scene: &ContactTransitionScene,
+        from: &Candidate,
+        to: &Candidate,
+        seed: u64,
+    ) -> Result<Result<TransitionMotion, String>, Failure> {
+        let mut rng = ChaCha8Rng::seed_from_u64(seed);
+        let settings = &self.settings.contact_transitions;
+        match plan_contact_transition(scene, from, to, settings, &mut rng) {
+            Ok(TransitionOutcome::Planned(motion)) => Ok(Ok(motion)),
+            Ok(TransitionOutcome::Infeasible(why)) => Ok(Err(why)),
+            Err(e) => Err((
+                Response::ERROR_INTERNAL,
+                format!("transition {} -> {}: {e}", from.id, to.id),
+            )),
         }
     }
 

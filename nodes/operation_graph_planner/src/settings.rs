@@ -3,6 +3,7 @@ use std::path::PathBuf;
 
 use fhrc_core::graph::GraspCandidateSettings;
 use fhrc_core::graph::contact_candidates::ContactCandidateSettings;
+use fhrc_core::regrasp::ContactTransitionSettings;
 use fhrc_core::task::TaskLimits;
 use serde::Deserialize;
 
@@ -30,6 +31,20 @@ pub struct Settings {
     pub timeout: f64,
     /// How long to wait for a service the planner calls to appear, s.
     pub discovery_timeout: f64,
+    /// plan_motions, chapter 6: the in-process transitions (lift-off, free motion, approach).
+    pub contact_transitions: ContactTransitionSettings,
+    /// plan_motions, chapter 5: the time budget of one `/fhrc/plan_regrasp` call, s.
+    pub regrasp_timeout: f64,
+    /// plan_motions: most transitions planned per request (each failure removes a link).
+    pub max_transitions: usize,
+    /// plan_motions: the reply's trajectories carry a point every `reply_period` s and one at every
+    /// gripper event (the plan is timed at 100 Hz; the follower interpolates).
+    pub reply_period: f64,
+    /// plan_motions: the period is doubled up to this, s, while the reply is over
+    /// `max_reply_bytes`; beyond it the request gets an error.
+    pub max_reply_period: f64,
+    /// The largest reply, bytes (replies beyond about 64 KB did not arrive over ros2-client 0.12).
+    pub max_reply_bytes: usize,
 }
 
 impl Default for Settings {
@@ -45,6 +60,12 @@ impl Default for Settings {
             max_searches: 50,
             timeout: 120.0,
             discovery_timeout: 5.0,
+            contact_transitions: ContactTransitionSettings::default(),
+            regrasp_timeout: 10.0,
+            max_transitions: 60,
+            reply_period: 0.1,
+            max_reply_period: 0.4,
+            max_reply_bytes: fhrc_ros::service::MAX_REPLY_BYTES,
         }
     }
 }

@@ -6,19 +6,20 @@ use std::time::Instant;
 
 use fhrc_core::experiments::CollisionFilter;
 use fhrc_core::regrasp::{
-    GravityHold, GripperAction, GripperEvent, RegraspError, RegraspPlan, RegraspScene,
-    RegraspSettings, RegraspState, concat, plan_regrasp, split,
+    GravityHold, RegraspError, RegraspPlan, RegraspScene, RegraspSettings, RegraspState, concat,
+    plan_regrasp, split,
 };
 use fhrc_core::robot::collision::{AllowedCollisions, Environment};
 use fhrc_core::robot::{ARM_DOF, RobotModel};
 use fhrc_core::stability::Side;
 use fhrc_core::task::ObjectDescription;
-use fhrc_msgs::builtin_interfaces::Duration;
-use fhrc_msgs::msg::{Configuration, GripperEvent as GripperEventMsg};
+use fhrc_msgs::msg::Configuration;
 use fhrc_msgs::srv::{PlanRegraspRequest as Request, PlanRegraspResponse as Response};
-use fhrc_msgs::trajectory_msgs::{JointTrajectory, JointTrajectoryPoint};
 use fhrc_ros::config;
-use fhrc_ros::convert::{BaxterArms, object_from_msg, pose_from_msg, pose_to_msg};
+use fhrc_ros::convert::{
+    BaxterArms, Thinning, bimanual_joint_names, gripper_event_to_msg, object_from_msg,
+    pose_from_msg, pose_to_msg, trajectory_to_msg,
+};
 use fhrc_ros::startup::{StartError, entity_error};
 use nalgebra::Isometry3;
 use rand::SeedableRng;
@@ -29,9 +30,8 @@ use crate::settings::Settings;
 /// An error reply: code and message.
 type Failure = (u16, String);
 
-/// Baxter's neutral arm pose (`baxter_interface` `move_to_neutral`): where a free arm given
-/// without joints is taken to be.
-const NEUTRAL: [f64; ARM_DOF] = [0.0, -0.55, 0.0, 0.75, 0.0, 1.26, 0.0];
+/// Baxter's neutral arm pose: where a free arm given without joints is taken to be.
+const NEUTRAL: [f64; ARM_DOF] = fhrc_core::regrasp::NEUTRAL_ARM;
 
 /// The scene of the last request, reused while the object and the environment stay the same.
 struct CachedScene {
@@ -271,25 +271,13 @@ impl RegraspService {
     }
 
     fn response(&self, plan: &RegraspPlan) -> Response {
-        let names: Vec<String> = [Side::Left, Side::Right]
-            .iter()
-            .flat_map(|s| self.arms.joint_names(*s).iter().cloned())
-            .collect();
-        let trajectory = JointTrajectory {
-            joint_names: names.clone(),
-            points: self
-                .reply_points(plan)
-                .into_iter()
-                .map(|p| JointTrajectoryPoint {
-                    positions: p.positions.to_vec(),
-                    velocities: p.velocities.to_vec(),
-                    accelerations: p.accelerations.to_vec(),
-                    effort: Vec::new(),
-                    time_from_start: duration(p.time_from_start),
-                })
-                .collect(),
-            ..Default::default()
+        let names = bimanual_joint_names(&self.arms);
+        let thinning = Thinning {
+            period: self.settings.reply_period,
+            max_points: self.settings.max_reply_points,
+            accelerations: true,
         };
+        let trajectory = trajectory_to_msg(&plan.trajectory, &plan.events, &names, &thinning);
         let waypoints = plan
             .waypoints
             .iter()
@@ -311,38 +299,10 @@ impl RegraspService {
                 times.motion
             ),
             trajectory,
-            gripper_events: plan.events.iter().map(event_to_msg).collect(),
+            gripper_events: plan.events.iter().map(gripper_event_to_msg).collect(),
             waypoints,
             planning_time: 0.0,
         }
-    }
-}
-
-impl RegraspService {
-    /// The plan's points at least `reply_period` apart (longer for long plans, at most
-    /// `max_reply_points`), with the first, the last and those at the gripper events.
-    fn reply_points<'p>(
-        &self,
-        plan: &'p RegraspPlan,
-    ) -> Vec<&'p fhrc_core::regrasp::TrajectoryPoint<{ 2 * ARM_DOF }>> {
-        let points = &plan.trajectory.points;
-        let duration = plan.trajectory.duration();
-        let budget = self
-            .settings
-            .max_reply_points
-            .saturating_sub(plan.events.len() + 2)
-            .max(1);
-        let period = self.settings.reply_period.max(duration / budget as f64);
-        let mut kept = Vec::new();
-        let mut next = 0.0;
-        for (i, p) in points.iter().enumerate() {
-            let at_event = plan.events.iter().any(|e| e.time == p.time_from_start);
-            if i == 0 || i + 1 == points.len() || at_event || p.time_from_start >= next {
-                kept.push(p);
-                next = p.time_from_start + period;
-            }
-        }
-        kept
     }
 }
 
@@ -404,31 +364,6 @@ fn state_to_msg(state: &RegraspState, id: &str, names: &[String]) -> Configurati
         left_grasp: pose(state.left),
         right_grasp: pose(state.right),
         environment_contacts: Vec::new(),
-    }
-}
-
-fn event_to_msg(event: &GripperEvent) -> GripperEventMsg {
-    let (action, position) = match event.action {
-        GripperAction::Open => (GripperEventMsg::ACTION_OPEN, 100.0),
-        GripperAction::Close => (GripperEventMsg::ACTION_CLOSE, 0.0),
-    };
-    GripperEventMsg {
-        side: match event.side {
-            Side::Left => GripperEventMsg::SIDE_LEFT,
-            Side::Right => GripperEventMsg::SIDE_RIGHT,
-        },
-        action,
-        time_from_start: duration(event.time),
-        position,
-    }
-}
-
-fn duration(seconds: f64) -> Duration {
-    let whole = seconds.floor();
-    let nanosec = (((seconds - whole) * 1e9).round() as u32).min(999_999_999);
-    Duration {
-        sec: whole as i32,
-        nanosec,
     }
 }
 

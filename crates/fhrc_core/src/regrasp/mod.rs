@@ -14,6 +14,9 @@
 //!   above for Baxter, searched against padded obstacles ([`padded_environment`],
 //!   [`BaxterScene::with_search_checker`]) and the timed trajectory verified against the exact ones.
 //! - [`validate_trajectory`]: an independent checker of the planner's trajectories.
+//! - [`plan_contact_transition`] (Algorithm 2's PlanTransition, chapter 6): the motion between two
+//!   configurations of an object resting on the environment, gripper by gripper, or carried.
+//! - [`thin_trajectory`]: a reply's points, every 0.1 s and at each gripper event.
 //! - [`GraspGraph`] (Fig. 5.6), [`sample_intersection`] (SampleIntersection), Connect and
 //!   [`plan_regrasp`] (PlanRegrasp): the whole regrasp of Algorithm 1 in [`RegraspScene`], from
 //!   one [`RegraspState`] to another, as one 14-joint trajectory with [`GripperEvent`]s.
@@ -23,6 +26,7 @@
 mod baxter_scene;
 mod closed_chain;
 mod connect;
+mod contact_transition;
 mod error;
 mod grasp_graph;
 mod gravity_hold;
@@ -34,6 +38,7 @@ mod rrt_connect;
 mod sample_intersection;
 mod shortcut;
 mod smooth_timing;
+mod thinning;
 mod time_parameterisation;
 mod validate_trajectory;
 
@@ -47,6 +52,10 @@ pub use baxter_scene::{
 };
 pub use closed_chain::{ClosedChainSettings, follow_object_path, object_pose_path};
 pub use connect::GripperAction;
+pub use contact_transition::{
+    ContactTransitionScene, ContactTransitionSettings, NEUTRAL_ARM, TransitionMotion,
+    TransitionOutcome, full_joints, plan_contact_transition,
+};
 pub use error::RegraspError;
 pub use grasp_graph::{GraspGraph, GraspNode, SAME_PLACEMENT_TOLERANCE, same_placement};
 pub use gravity_hold::GravityHold;
@@ -67,9 +76,11 @@ pub use rrt_connect::{JointBounds, RrtPath, RrtSettings, rrt_connect};
 pub use sample_intersection::{IntersectionSettings, sample_intersection, sample_object_pose};
 pub use shortcut::{ShortcutSettings, shortcut, simplify};
 pub use smooth_timing::time_parameterise_smooth;
+pub use thinning::{thin_indices, thin_trajectory};
 pub use time_parameterisation::{
     DEFAULT_ACCELERATION_LIMIT, JointTrajectory, TimingSettings, TrajectoryPoint, time_parameterise,
 };
 pub use validate_trajectory::{
     HeldObjectCheck, TrajectorySpec, TrajectoryViolation, ValidationSettings, validate_trajectory,
+    validate_trajectory_around,
 };

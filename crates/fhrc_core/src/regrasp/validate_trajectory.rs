@@ -198,6 +198,26 @@ pub fn validate_trajectory<const N: usize>(
     trajectory: &JointTrajectory<N>,
     spec: &TrajectorySpec<'_>,
 ) -> Result<usize, TrajectoryViolation> {
+    validate(trajectory, spec, None)
+}
+
+/// [`validate_trajectory`] for a trajectory around an object that rests where it is (on the
+/// environment, thesis chapter 6) rather than being held: the checker's object is placed at
+/// `object_pose` at every configuration checked (its touch links, the grippers, may touch it;
+/// every other link must not).
+pub fn validate_trajectory_around<const N: usize>(
+    trajectory: &JointTrajectory<N>,
+    spec: &TrajectorySpec<'_>,
+    object_pose: &Isometry3<f64>,
+) -> Result<usize, TrajectoryViolation> {
+    validate(trajectory, spec, Some(object_pose))
+}
+
+fn validate<const N: usize>(
+    trajectory: &JointTrajectory<N>,
+    spec: &TrajectorySpec<'_>,
+    resting: Option<&Isometry3<f64>>,
+) -> Result<usize, TrajectoryViolation> {
     let joints = spec_joints(spec.checker.model(), &spec.joint_names, N)?;
     if spec.rest.len() != spec.checker.model().dof() {
         return Err(TrajectoryViolation::BadInput(
@@ -210,7 +230,7 @@ pub fn validate_trajectory<const N: usize>(
     for (k, point) in trajectory.points.iter().enumerate() {
         check_held(spec, &joints, &point.positions, k)?;
         let next = trajectory.points.get(k + 1).map(|p| &p.positions);
-        checked += check_collisions(spec, &joints, &point.positions, next, k)?;
+        checked += check_collisions(spec, &joints, (&point.positions, next), k, resting)?;
     }
     Ok(checked)
 }
@@ -405,9 +425,9 @@ fn object_pose(
 fn check_collisions<const N: usize>(
     spec: &TrajectorySpec<'_>,
     joints: &[SpecJoint<'_>],
-    from: &[f64; N],
-    to: Option<&[f64; N]>,
+    (from, to): (&[f64; N], Option<&[f64; N]>),
     k: usize,
+    resting: Option<&Isometry3<f64>>,
 ) -> Result<usize, TrajectoryViolation> {
     let to = to.unwrap_or(from);
     let step = (0..N).fold(0.0, |m: f64, j| m.max((to[j] - from[j]).abs()));
@@ -417,7 +437,7 @@ fn check_collisions<const N: usize>(
         let positions: Vec<f64> = (0..N)
             .map(|j| from[j] + fraction * (to[j] - from[j]))
             .collect();
-        check_configuration(spec, joints, &positions, k, fraction)?;
+        check_configuration(spec, joints, &positions, (k, fraction), resting)?;
     }
     Ok(count)
 }
@@ -426,15 +446,15 @@ fn check_configuration(
     spec: &TrajectorySpec<'_>,
     joints: &[SpecJoint<'_>],
     positions: &[f64],
-    waypoint: usize,
-    fraction: f64,
+    (waypoint, fraction): (usize, f64),
+    resting: Option<&Isometry3<f64>>,
 ) -> Result<(), TrajectoryViolation> {
     let model_error = |message: String| TrajectoryViolation::Model { waypoint, message };
     let q = model_configuration(&spec.rest, joints, positions);
     let model = spec.checker.model();
     let pose = match &spec.held {
         Some(held) => object_pose(model, held, &q).map_err(model_error)?,
-        None => None,
+        None => resting.copied(),
     };
     let checker = spec.checker;
     let free = checker.is_collision_free_naive(&q, pose.as_ref());
