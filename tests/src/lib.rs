@@ -194,10 +194,16 @@ impl NodeProcess {
 }
 
 impl Drop for NodeProcess {
+    /// SIGTERM, then SIGKILL after 2 s: a launcher gets the chance to stop its nodes.
     fn drop(&mut self) {
         if let Some(child) = self.child.as_mut() {
-            let _ = child.kill();
-            let _ = child.wait();
+            let _ = Command::new("kill")
+                .args(["-TERM", &child.id().to_string()])
+                .status();
+            if wait_with_timeout(child, Duration::from_secs(2)).is_none() {
+                let _ = child.kill();
+                let _ = child.wait();
+            }
         }
     }
 }

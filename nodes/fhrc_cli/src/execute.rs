@@ -10,7 +10,7 @@ use fhrc_msgs::std_msgs::Header;
 use fhrc_ros::execute_client;
 use fhrc_ros::startup::NodeLog;
 use fhrc_ros::topics::{advertise, subscribe_with};
-use fhrc_ros::{NodeArgs, RosNode, names, qos};
+use fhrc_ros::{RosNode, names, qos};
 use ros2_client::{Publisher, Subscription};
 
 /// Who presses Regrasp / Next at each step.
@@ -44,9 +44,10 @@ pub struct ExecuteArgs {
     pub execute_timeout: f64,
 }
 
-/// Sends `plan` to the bridge, plays the operator and prints progress and the result.
+/// Sends `plan` to the bridge from `ros`'s node, plays the operator and prints progress and the
+/// result.
 pub async fn run(
-    args: &NodeArgs,
+    ros: &mut RosNode,
     plan: ManipulationPlan,
     options: &ExecuteArgs,
 ) -> Result<ExecutePlanResult, String> {
@@ -56,7 +57,6 @@ pub async fn run(
             options.operator_delay
         ));
     }
-    let mut ros = RosNode::start(args, "fhrc_execute").map_err(|e| e.to_string())?;
     let log = ros.logger();
     let client = execute_client::create(&mut ros.node, ros.mapping).map_err(|e| e.to_string())?;
     let prompts: Subscription<OperatorPrompt> =
@@ -105,7 +105,6 @@ pub async fn run(
         );
     }
     drop((client, prompts, buttons, log));
-    ros.shutdown().await;
     result
 }
 

@@ -157,19 +157,33 @@ pub async fn run(args: &NodeArgs, plan: &PlanArgs) -> Result<ExitCode, String> {
         _ => None,
     };
     drop((client, get_task));
+    let reply = match reply {
+        Ok(reply) => reply,
+        Err(e) => {
+            ros.shutdown().await;
+            return Err(format!(
+                "{}: {e}: is operation_graph_planner running?",
+                names::PLAN
+            ));
+        }
+    };
+    let code = report(&reply, plan, view.transpose()?);
+    let code = match code {
+        Ok(_) if plan.run.execute && reply.error_code == Response::ERROR_NONE => {
+            crate::execute::run(&mut ros, reply.plan, &plan.run)
+                .await
+                .map(|result| {
+                    if result.error_code == 0 {
+                        ExitCode::SUCCESS
+                    } else {
+                        ExitCode::from(1)
+                    }
+                })
+        }
+        other => other,
+    };
     ros.shutdown().await;
-    let reply =
-        reply.map_err(|e| format!("{}: {e}: is operation_graph_planner running?", names::PLAN))?;
-    let code = report(&reply, plan, view.transpose()?)?;
-    if !plan.run.execute || reply.error_code != Response::ERROR_NONE {
-        return Ok(code);
-    }
-    let result = crate::execute::run(args, reply.plan, &plan.run).await?;
-    Ok(if result.error_code == 0 {
-        ExitCode::SUCCESS
-    } else {
-        ExitCode::from(1)
-    })
+    code
 }
 
 fn request_options(plan: &PlanArgs) -> Request {
