@@ -512,6 +512,8 @@ impl Execution {
         Ok(())
     }
 
+    /// Whether the robot is at `target`: commanded there (as close as the position margin
+    /// allows) and measured within the settle tolerance.
     fn settled(
         &self,
         measured: &ArmPositions,
@@ -519,11 +521,13 @@ impl Execution {
         elapsed: f64,
         stage: usize,
     ) -> Result<bool, Outcome> {
-        let commanded = self
+        let limiter = self
             .limiter
             .as_ref()
-            .is_some_and(|l| l.distance_to(target) < 1e-9);
-        let (joint, distance) = worst_joint(measured, target);
+            .expect("the limiter starts with the robot");
+        let reachable = limiter.reachable(target);
+        let commanded = limiter.distance_to(&reachable) < 1e-9;
+        let (joint, distance) = worst_joint(measured, &reachable);
         if commanded && distance <= self.settings.settle_tolerance {
             return Ok(true);
         }
@@ -669,3 +673,7 @@ fn to_positions(values: &[f64]) -> ArmPositions {
 pub fn side_name(side: usize) -> &'static str {
     if side == 0 { "left" } else { "right" }
 }
+
+#[cfg(test)]
+#[path = "execution_tests.rs"]
+mod tests;

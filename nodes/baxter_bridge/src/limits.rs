@@ -110,6 +110,16 @@ impl CommandLimiter {
         &self.last
     }
 
+    /// `target` as this limiter can command it: clamped into each joint's range (a NaN, a free
+    /// joint, stays NaN).
+    pub fn reachable(&self, target: &[f64]) -> Vec<f64> {
+        target
+            .iter()
+            .zip(self.lower.iter().zip(&self.upper))
+            .map(|(q, (lo, hi))| if q.is_nan() { *q } else { q.clamp(*lo, *hi) })
+            .collect()
+    }
+
     /// The largest distance, rad, from the last command to `target` over all joints.
     pub fn distance_to(&self, target: &[f64]) -> f64 {
         self.last
