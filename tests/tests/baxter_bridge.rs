@@ -525,3 +525,39 @@ async fn latest(states: &Subscription<JointState>) -> [f64; 14] {
     }
     out
 }
+
+#[tokio::test(flavor = "multi_thread", worker_threads = 2)]
+async fn a_dry_run_sends_nothing_to_the_robot_and_prints_what_it_would_send() {
+    require_isolation();
+    let cell = Cell::start(&[], &["--set", "dry_run=true"]);
+    let before = cell.positions().await;
+    let mut feedback = Vec::new();
+    let result = cell
+        .execute(
+            goal(plan(&[shifted(0.3), shifted(0.5)], 1.5), true),
+            &mut feedback,
+        )
+        .await;
+    assert_eq!(
+        result.error_code,
+        ExecutePlanResult::ERROR_NONE,
+        "{}",
+        result.message
+    );
+    assert_eq!(result.steps_completed, 2);
+    let after = cell.positions().await;
+    assert!(
+        distance(&before, &after) < 1e-9,
+        "the robot must not move in a dry run"
+    );
+    let text = cell.bridge.output_text();
+    assert!(
+        text.contains("dry run: would send left joint_command"),
+        "{text}"
+    );
+    assert!(text.contains("dry run: right gripper go"), "{text}");
+    assert!(
+        !text.contains("enabling it"),
+        "a dry run does not enable the robot"
+    );
+}
