@@ -29,15 +29,22 @@ const PATH_TOLERANCE: f64 = 0.05;
 
 /// The suite as `fhrc launch` starts it, on its own domain.
 fn start_suite(domain: u16) -> NodeProcess {
+    start_suite_with(domain, &[], 7)
+}
+
+/// `fhrc launch <args>`, waiting for its `nodes` to be ready.
+fn start_suite_with(domain: u16, args: &[&str], nodes: usize) -> NodeProcess {
     let state = tempfile::tempdir().unwrap().keep();
     let state = state.display().to_string();
+    let mut launch = vec!["launch"];
+    launch.extend_from_slice(args);
     let suite = NodeProcess::spawn(
         "fhrc",
-        &["launch"],
+        &launch,
         domain,
         &[("FHRC_STATE_DIR", state.as_str())],
     );
-    suite.wait_for_line("all 7 nodes ready", Duration::from_secs(60));
+    suite.wait_for_line(&format!("all {nodes} nodes ready"), Duration::from_secs(60));
     suite
 }
 
@@ -327,10 +334,12 @@ async fn a_published_task_is_planned_executed_on_sim_baxter_prompted_in_order_an
 }
 
 #[tokio::test(flavor = "multi_thread", worker_threads = 2)]
-async fn committed_bags_of_a_task_and_of_the_persons_presses_drive_the_running_suite() {
+async fn committed_bags_drive_the_running_suite_and_a_planner_killed_mid_execution_stops_nothing() {
     require_isolation();
     let domain = fresh_domain();
-    let suite = start_suite(domain);
+    let suite = start_suite_with(domain, &["--without", "operation_graph_planner"], 6);
+    let planner = NodeProcess::spawn("operation_graph_planner", &[], domain, &[]);
+    planner.wait_ready();
     let bags = workspace_root().join("tests/bags");
     let task_bag = bags.join("task_publication").display().to_string();
     let output = fhrc(
@@ -382,7 +391,11 @@ async fn committed_bags_of_a_task_and_of_the_persons_presses_drive_the_running_s
         Duration::from_secs(90),
         |_| {},
     );
-    let (result, (status, played)) = tokio::join!(execution, operator);
+    let killer = async {
+        tokio::time::sleep(Duration::from_millis(800)).await;
+        planner.kill();
+    };
+    let (result, (status, played), ()) = tokio::join!(execution, operator, killer);
     assert!(status.success(), "{played}");
     let result = result.expect("an execution result");
     assert_eq!(
