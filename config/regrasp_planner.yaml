@@ -12,4 +12,4 @@ max_timeout: 60.0            # s, the largest budget a request may ask for
 max_attempts: 20
 max_intersection_samples: 200
 reply_period: 0.1            # s between the reply's trajectory points (and at every gripper event); the follower interpolates
-max_reply_points: 150        # replies beyond about 64 KiB did not arrive over ros2-client 0.12
+max_reply_points: 150        # keeps the reply compact; the bridge interpolates between points

@@ -296,3 +296,38 @@ async fn batch_beyond_one_reply_goes_in_chunks_with_identical_containment_verdic
     assert!(replies[1].activated > 0 && replies[1].problems_solved < replies[0].problems_solved);
     service.stop().await;
 }
+
+/// Regression test of the vendored rustdds fix (vendor/README.md): a reply of about 82 KB, which
+/// DDS must fragment, reaches the client (rustdds 0.15.1 from crates.io lost every such reply).
+#[tokio::test(flavor = "multi_thread", worker_threads = 2)]
+async fn a_reply_larger_than_one_datagram_arrives() {
+    use fhrc_core::task::TaskPattern;
+    use fhrc_system_tests::contact_sets::contact_configurations;
+    require_isolation();
+    let service = start_service(&["--set", "max_entries=8000"]);
+    let task = TaskPattern::from_name("stool_fabrication")
+        .unwrap()
+        .generate(0)
+        .unwrap();
+    let modelled = model_task(&task, &OperationLibrary::thesis()).unwrap();
+    let batch = Request {
+        object: object_to_msg(&task.object),
+        operations: modelled
+            .operations
+            .iter()
+            .map(modelled_operation_to_msg)
+            .collect(),
+        configurations: contact_configurations(224),
+        use_containment: true,
+        ..Default::default()
+    };
+    let reply = service.call(batch).await;
+    assert_eq!(reply.error_code, Response::ERROR_NONE, "{}", reply.message);
+    assert_eq!(reply.stable.len(), 224 * 28);
+    let bytes = fhrc_ros::service::cdr_size(&reply);
+    assert!(
+        bytes > 65_536,
+        "the reply needs fragmentation: {bytes} bytes"
+    );
+    service.stop().await;
+}

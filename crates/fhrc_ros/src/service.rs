@@ -162,12 +162,12 @@ where
 }
 
 /// The size of `message` in CDR (little endian), bytes: what a reply costs on the wire before the
-/// DDS headers. Replies beyond about 64 KB do not reach ros2-client 0.12 clients (they would need
-/// DDS fragmentation), so nodes that answer with long trajectories measure them.
+/// DDS headers. Nodes that answer with long trajectories measure them to keep replies compact
+/// (unpatched rustdds 0.15.1 lost every reply over about 64 KB; vendor/README.md).
 pub fn cdr_size<T: serde::Serialize>(message: &T) -> usize {
     cdr_encoding::to_vec::<T, byteorder::LittleEndian>(message).map_or(usize::MAX, |b| b.len())
 }
 
-/// The largest reply a node sends, bytes: below the ~64 KB that ros2-client 0.12 still delivers,
-/// with a margin for the DDS-RPC headers.
+/// The largest reply a node sends by default, bytes: one loopback datagram, with a margin for
+/// the DDS-RPC headers, so the planners' replies also reach peers on an unpatched rustdds.
 pub const MAX_REPLY_BYTES: usize = 60_000;

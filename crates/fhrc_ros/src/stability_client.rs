@@ -1,6 +1,7 @@
 //! Calling `/fhrc/check_stability` with a batch of any size: the configurations are sent in
-//! consecutive chunks whose replies stay within the service's `max_entries` (replies that need
-//! DDS fragmentation are lost with ros2-client 0.12), and the answers are joined in order.
+//! consecutive chunks whose replies stay within the service's `max_entries` (it keeps replies
+//! compact; unpatched rustdds 0.15.1 lost replies that need DDS fragmentation), and the answers
+//! are joined in order.
 use fhrc_msgs::srv::{CheckStabilityRequest as Request, CheckStabilityResponse as Response};
 use ros2_client::{Client, Node};
 

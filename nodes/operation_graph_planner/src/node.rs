@@ -460,7 +460,7 @@ impl<'a> PlanRun<'a> {
                 return Err((
                     Response::ERROR_INTERNAL,
                     format!(
-                        "the plan with motions would be a {bytes}-byte reply even with a point every {period} s; replies over {} bytes do not arrive over ros2-client 0.12: plan fewer operations per request",
+                        "the plan with motions would be a {bytes}-byte reply even with a point every {period} s; the reply limit is {} bytes (max_reply_bytes in config/operation_graph_planner.yaml): raise it or plan fewer operations per request",
                         settings.max_reply_bytes
                     ),
                 ));

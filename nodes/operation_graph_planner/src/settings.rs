@@ -43,7 +43,7 @@ pub struct Settings {
     /// plan_motions: the period is doubled up to this, s, while the reply is over
     /// `max_reply_bytes`; beyond it the request gets an error.
     pub max_reply_period: f64,
-    /// The largest reply, bytes (replies beyond about 64 KB did not arrive over ros2-client 0.12).
+    /// The largest reply, bytes (one loopback datagram by default: compact replies).
     pub max_reply_bytes: usize,
 }
 

@@ -17,8 +17,7 @@ pub struct Settings {
     /// Most intersection samples (k) a request may ask for.
     pub max_intersection_samples: u32,
     /// The reply's trajectory is sampled at least this far apart, s, and at every gripper event
-    /// (the plan is timed at 100 Hz; replies beyond about 64 KiB did not reach the client over
-    /// ros2-client 0.12 on loopback).
+    /// (the plan is timed at 100 Hz; the follower interpolates, and the reply stays compact).
     pub reply_period: f64,
     /// Most points in the reply's trajectory (the period grows for long regrasps).
     pub max_reply_points: usize,

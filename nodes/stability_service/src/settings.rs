@@ -11,8 +11,8 @@ pub struct Settings {
     /// Most operations in one request.
     pub max_operations: usize,
     /// Most configuration x operation entries in one request. The default keeps the reply under
-    /// 60 KB: with ros2-client 0.12 / RustDDS 0.15 a service reply that must be fragmented (over
-    /// about 64 KB) never reaches the client, while large requests do. Split larger batches.
+    /// 60 KB, one loopback datagram (unpatched rustdds 0.15.1 lost fragmented replies; the
+    /// vendored one delivers them). Split larger batches.
     pub max_entries: usize,
     /// Grip wrench limits in the gripper frame (thesis 5.3: Baxter's grippers on foam boards).
     pub grip_limits: GripLimitsSetting,

@@ -1,6 +1,6 @@
 //! Thinning a timed trajectory for a reply: the planners time their motions for a 100 Hz follower
-//! (thesis §5.2.4), but a ROS service reply carrying every point would be too large (with
-//! ros2-client 0.12 replies beyond about 64 KB never arrive), so replies carry a point every
+//! (thesis §5.2.4), but a ROS service reply carrying every point would be needlessly large
+//! (before the rustdds fix in vendor/, replies beyond about 64 KB never arrived), so replies carry a point every
 //! `period` and the follower interpolates between them.
 
 use super::time_parameterisation::{JointTrajectory, TrajectoryPoint};
