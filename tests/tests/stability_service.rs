@@ -115,6 +115,27 @@ fn request(configurations: Vec<Configuration>, operations: Vec<ModelledOperation
 
 type Service = ServiceProcess<Request, Response>;
 
+/// 224 contact configurations of the stool task against its 28 operations.
+fn stool_batch() -> Request {
+    use fhrc_core::task::TaskPattern;
+    use fhrc_system_tests::contact_sets::contact_configurations;
+    let task = TaskPattern::from_name("stool_fabrication")
+        .unwrap()
+        .generate(0)
+        .unwrap();
+    let modelled = model_task(&task, &OperationLibrary::thesis()).unwrap();
+    Request {
+        object: object_to_msg(&task.object),
+        operations: modelled
+            .operations
+            .iter()
+            .map(modelled_operation_to_msg)
+            .collect(),
+        configurations: contact_configurations(224),
+        ..Default::default()
+    }
+}
+
 fn start_service(args: &[&str]) -> Service {
     ServiceProcess::start(
         "stability_service",
@@ -243,26 +264,10 @@ async fn bad_requests_get_error_codes_and_the_service_keeps_serving() {
 
 #[tokio::test(flavor = "multi_thread", worker_threads = 2)]
 async fn batch_beyond_one_reply_goes_in_chunks_with_identical_containment_verdicts() {
-    use fhrc_core::task::TaskPattern;
     use fhrc_ros::stability_client::{DEFAULT_MAX_ENTRIES, check_stability_batched};
-    use fhrc_system_tests::contact_sets::contact_configurations;
     require_isolation();
     let service = start_service(&[]);
-    let task = TaskPattern::from_name("stool_fabrication")
-        .unwrap()
-        .generate(0)
-        .unwrap();
-    let modelled = model_task(&task, &OperationLibrary::thesis()).unwrap();
-    let batch = Request {
-        object: object_to_msg(&task.object),
-        operations: modelled
-            .operations
-            .iter()
-            .map(modelled_operation_to_msg)
-            .collect(),
-        configurations: contact_configurations(224),
-        ..Default::default()
-    };
+    let batch = stool_batch();
     let whole = service.call(batch.clone()).await;
     assert_eq!(
         whole.error_code,
@@ -301,25 +306,11 @@ async fn batch_beyond_one_reply_goes_in_chunks_with_identical_containment_verdic
 /// DDS must fragment, reaches the client (rustdds 0.15.1 from crates.io lost every such reply).
 #[tokio::test(flavor = "multi_thread", worker_threads = 2)]
 async fn a_reply_larger_than_one_datagram_arrives() {
-    use fhrc_core::task::TaskPattern;
-    use fhrc_system_tests::contact_sets::contact_configurations;
     require_isolation();
     let service = start_service(&["--set", "max_entries=8000"]);
-    let task = TaskPattern::from_name("stool_fabrication")
-        .unwrap()
-        .generate(0)
-        .unwrap();
-    let modelled = model_task(&task, &OperationLibrary::thesis()).unwrap();
     let batch = Request {
-        object: object_to_msg(&task.object),
-        operations: modelled
-            .operations
-            .iter()
-            .map(modelled_operation_to_msg)
-            .collect(),
-        configurations: contact_configurations(224),
         use_containment: true,
-        ..Default::default()
+        ..stool_batch()
     };
     let reply = service.call(batch).await;
     assert_eq!(reply.error_code, Response::ERROR_NONE, "{}", reply.message);

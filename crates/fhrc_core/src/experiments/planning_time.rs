@@ -22,30 +22,20 @@ use std::collections::BTreeMap;
 use std::fmt::Write as _;
 use std::time::Instant;
 
-use rand::SeedableRng;
-use rand_chacha::ChaCha8Rng;
 use serde::{Deserialize, Serialize};
 
 use super::collision_filter::CollisionFilter;
 use super::error::ExperimentError;
-use super::regrasps::{FAMILIES, MeanStd};
+use super::regrasps::{Bench, FAMILIES, GraspTable, MeanStd};
 use crate::graph::{
-    ArmChains, ArmContact, Candidate, ContactKeys, GraphError, GraspCandidateSettings, LinkWeight,
-    OperationGraph, TableChecks, TransitionLoopError, grasp_candidates, plan_with_transitions,
-    stability_table,
+    ArmContact, Candidate, ContactKeys, GraphError, GraspCandidateSettings, LinkWeight,
+    OperationGraph, TransitionLoopError, plan_with_transitions,
 };
 use crate::regrasp::{
     GravityHold, RegraspScene, RegraspSettings, RegraspState, RegraspTimes, concat, plan_regrasp,
 };
-use crate::robot::RobotModel;
-use crate::robot::collision::AllowedCollisions;
-use crate::stability::{CheckOptions, FindStrategy, GripLimits};
+use crate::stability::{CheckOptions, GripLimits};
 use crate::task::patterns::TaskPattern;
-use crate::task::{OperationLibrary, model_task};
-
-/// Baxter's allowed self-collision pairs (compiled in, like the URDF).
-const BAXTER_ALLOWED: &str =
-    include_str!("../../../../config/robot/baxter_allowed_collisions.yaml");
 
 /// The heavy board's mass, kg: one gripper cannot hold the level chapter-5 board by its short
 /// edge (0.2 x 9.81 x 0.3 = 0.59 N m about the grasp, beyond the 0.5 N m grip limit), so it must be
@@ -273,13 +263,6 @@ impl Row {
     }
 }
 
-/// What the tasks share.
-struct Bench {
-    model: RobotModel,
-    allowed: AllowedCollisions,
-    chains: ArmChains,
-}
-
 /// The seed of task `t` of family `f` (the same tasks for every weight).
 fn task_seed(seed: u64, f: usize, t: usize) -> u64 {
     seed.wrapping_mul(1_000_003)
@@ -297,15 +280,7 @@ fn task_seed(seed: u64, f: usize, t: usize) -> u64 {
 /// `regrasp.time_budget`.
 pub fn run(settings: &Settings) -> Result<Vec<Row>, GraphError> {
     settings.validate()?;
-    let model = RobotModel::baxter().map_err(ExperimentError::from)?;
-    let allowed =
-        AllowedCollisions::from_yaml_str(BAXTER_ALLOWED).map_err(ExperimentError::from)?;
-    let chains = ArmChains::new(&model)?;
-    let bench = Bench {
-        model,
-        allowed,
-        chains,
-    };
+    let bench = Bench::baxter()?;
     let mut rows = Vec::new();
     for (f, family) in settings.families.iter().enumerate() {
         let pattern = TaskPattern::from_name(family).expect("validated");
@@ -351,25 +326,19 @@ fn run_task(
     let started = Instant::now();
     let mut task = pattern.generate(seed).map_err(ExperimentError::from)?;
     task.object.mass = mass;
-    let operations = model_task(&task, &OperationLibrary::thesis())
-        .map_err(ExperimentError::from)?
-        .operations;
-    let mut rng = ChaCha8Rng::seed_from_u64(seed);
-    let environment = CollisionFilter::empty_environment();
-    let candidates = grasp_candidates(
-        &bench.model,
-        &bench.allowed,
-        &environment,
+    let GraspTable {
+        operations: _,
+        candidates,
+        table,
+        mut rng,
+    } = bench.grasp_table(
+        &task,
         &settings.candidates,
-        &mut rng,
+        &settings.limits,
+        &settings.options,
+        seed,
     )?;
-    let checks = TableChecks {
-        chains: &bench.chains,
-        limits: &settings.limits,
-        options: &settings.options,
-        strategy: FindStrategy::Naive,
-    };
-    let (table, _) = stability_table(&candidates, &task.object, &operations, &checks, &mut rng)?;
+    let environment = CollisionFilter::empty_environment();
     let mut times = TaskTimes::default();
     if table.first_uncovered().is_some() {
         times.stab_seq = started.elapsed().as_secs_f64();

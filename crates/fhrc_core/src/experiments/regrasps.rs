@@ -19,14 +19,14 @@ use super::error::ExperimentError;
 use crate::graph::picture::PictureStyle;
 use crate::graph::{
     ArmChains, Candidate, ContactKeys, GraphError, GraspCandidateSettings, LinkWeight,
-    StableSequence, TableChecks, grasp_candidates, greedy_plan, min_changes_plan, plan_picture,
-    random_plan, stability_table,
+    StableSequence, StableTable, TableChecks, grasp_candidates, greedy_plan, min_changes_plan,
+    plan_picture, random_plan, stability_table,
 };
 use crate::robot::RobotModel;
 use crate::robot::collision::AllowedCollisions;
 use crate::stability::{CheckOptions, FindStrategy, GripLimits};
 use crate::task::patterns::TaskPattern;
-use crate::task::{ModelledOperation, OperationLibrary, model_task};
+use crate::task::{ForcefulTask, ModelledOperation, OperationLibrary, model_task};
 
 /// Baxter's allowed self-collision pairs (compiled in, like the URDF).
 const BAXTER_ALLOWED: &str =
@@ -245,10 +245,71 @@ struct TaskResult {
 }
 
 /// What the tasks share: the robot, its collision model and the checks.
-struct Bench {
-    model: RobotModel,
-    allowed: AllowedCollisions,
-    chains: ArmChains,
+pub(super) struct Bench {
+    pub(super) model: RobotModel,
+    pub(super) allowed: AllowedCollisions,
+    pub(super) chains: ArmChains,
+}
+
+/// A chapter-5 task's modelled operations, grasp candidates for the board in the air (§5.2.1)
+/// and their naive grasp-check table (Eq. 4.2), with the task's RNG after sampling.
+pub(super) struct GraspTable {
+    pub(super) operations: Vec<ModelledOperation>,
+    pub(super) candidates: Vec<Candidate>,
+    pub(super) table: StableTable,
+    pub(super) rng: ChaCha8Rng,
+}
+
+impl Bench {
+    /// Baxter with its allowed collisions and arm chains.
+    pub(super) fn baxter() -> Result<Self, GraphError> {
+        let model = RobotModel::baxter().map_err(ExperimentError::from)?;
+        let allowed =
+            AllowedCollisions::from_yaml_str(BAXTER_ALLOWED).map_err(ExperimentError::from)?;
+        let chains = ArmChains::new(&model)?;
+        Ok(Self {
+            model,
+            allowed,
+            chains,
+        })
+    }
+
+    /// The grasp table of `task`, everything drawn from `seed`.
+    pub(super) fn grasp_table(
+        &self,
+        task: &ForcefulTask,
+        candidates: &GraspCandidateSettings,
+        limits: &GripLimits,
+        options: &CheckOptions,
+        seed: u64,
+    ) -> Result<GraspTable, GraphError> {
+        let operations = model_task(task, &OperationLibrary::thesis())
+            .map_err(ExperimentError::from)?
+            .operations;
+        let mut rng = ChaCha8Rng::seed_from_u64(seed);
+        let environment = CollisionFilter::empty_environment();
+        let candidates = grasp_candidates(
+            &self.model,
+            &self.allowed,
+            &environment,
+            candidates,
+            &mut rng,
+        )?;
+        let checks = TableChecks {
+            chains: &self.chains,
+            limits,
+            options,
+            strategy: FindStrategy::Naive,
+        };
+        let (table, _) =
+            stability_table(&candidates, &task.object, &operations, &checks, &mut rng)?;
+        Ok(GraspTable {
+            operations,
+            candidates,
+            table,
+            rng,
+        })
+    }
 }
 
 /// Runs table 5.1 (thesis §5.3.1): for each family, `tasks_per_family` tasks from the pattern with
@@ -261,15 +322,7 @@ struct Bench {
 /// grasp LPs, and Dijkstra on an operation graph of `count x operations` nodes.
 pub fn run(settings: &Settings) -> Result<Outcome, GraphError> {
     settings.validate()?;
-    let model = RobotModel::baxter().map_err(ExperimentError::from)?;
-    let allowed =
-        AllowedCollisions::from_yaml_str(BAXTER_ALLOWED).map_err(ExperimentError::from)?;
-    let chains = ArmChains::new(&model)?;
-    let bench = Bench {
-        model,
-        allowed,
-        chains,
-    };
+    let bench = Bench::baxter()?;
     let mut outcome = Outcome {
         rows: Vec::new(),
         pictures: Vec::new(),
@@ -311,25 +364,18 @@ fn run_task(
             reason: format!("is not the board of the {} tasks", pattern.name()),
         });
     }
-    let operations = model_task(&task, &OperationLibrary::thesis())
-        .map_err(ExperimentError::from)?
-        .operations;
-    let mut rng = ChaCha8Rng::seed_from_u64(seed);
-    let environment = CollisionFilter::empty_environment();
-    let candidates = grasp_candidates(
-        &bench.model,
-        &bench.allowed,
-        &environment,
+    let GraspTable {
+        operations,
+        candidates,
+        table,
+        mut rng,
+    } = bench.grasp_table(
+        &task,
         &settings.candidates,
-        &mut rng,
+        &settings.limits,
+        &settings.options,
+        seed,
     )?;
-    let checks = TableChecks {
-        chains: &bench.chains,
-        limits: &settings.limits,
-        options: &settings.options,
-        strategy: FindStrategy::Naive,
-    };
-    let (table, _) = stability_table(&candidates, &task.object, &operations, &checks, &mut rng)?;
     if table.first_uncovered().is_some() {
         return Ok(None);
     }
