@@ -5,6 +5,7 @@ use std::borrow::Cow;
 
 use nalgebra::Vector6;
 use rand::Rng;
+use rayon::prelude::*;
 
 use super::configuration::{ContactConfiguration, GraspConfiguration};
 use super::conic_model::{ConicOutcome, operation_wrenches};
@@ -12,7 +13,7 @@ use super::contact_qp::PreparedContacts;
 use super::containment::{ContainmentGraph, ContainmentTolerance};
 use super::error::{StabilityError, require_finite};
 use super::find_stable::{
-    FoundStable, find_stable_configs_containment, find_stable_configs_guided,
+    FoundStable, find_stable_configs_containment, find_stable_configs_guided_batch,
     find_stable_configs_naive,
 };
 use super::grasp_lp::PreparedGrasp;
@@ -110,12 +111,22 @@ pub fn check_batch(
 ) -> Result<StabilityMatrix, StabilityError> {
     let wrenches = batch_wrenches(operations, options)?;
     let mut matrix = StabilityMatrix::new(configs.len(), operations.len());
-    for (c, config) in configs.iter().enumerate() {
-        let prepared = PreparedGrasp::new(config, object, limits, options)
-            .map_err(|e| e.within(&format!("configurations[{c}]")))?;
-        for (o, w) in wrenches.iter().enumerate() {
-            let outcome = prepared.conic_outcome(w)?;
-            matrix.record(c * operations.len() + o, &outcome, true);
+    // Rows are independent: solved in parallel (rayon), recorded in order.
+    let rows = configs
+        .par_iter()
+        .enumerate()
+        .map(|(c, config)| {
+            let prepared = PreparedGrasp::new(config, object, limits, options)
+                .map_err(|e| e.within(&format!("configurations[{c}]")))?;
+            wrenches
+                .iter()
+                .map(|w| prepared.conic_outcome(w))
+                .collect::<Result<Vec<_>, _>>()
+        })
+        .collect::<Result<Vec<_>, _>>()?;
+    for (c, row) in rows.iter().enumerate() {
+        for (o, outcome) in row.iter().enumerate() {
+            matrix.record(c * operations.len() + o, outcome, true);
         }
     }
     Ok(matrix)
@@ -154,7 +165,7 @@ pub fn check_contact_batch(
 ) -> Result<StabilityMatrix, StabilityError> {
     let wrenches = batch_wrenches(operations, options)?;
     let mut prepared = configs
-        .iter()
+        .par_iter()
         .enumerate()
         .map(|(c, config)| {
             PreparedContacts::new(config, object, limits, options)
@@ -181,24 +192,43 @@ pub fn check_contact_batch(
     for &o in &order.order {
         let w = &wrenches[o];
         let bracket = order.brackets[o];
-        let mut check = |c: usize| -> Result<bool, StabilityError> {
-            if let Some((a, b)) = bracket
-                && matrix.stable[c * n_ops + a]
-                && matrix.stable[c * n_ops + b]
-            {
-                matrix.interpolated += 1;
-                return Ok(true);
+        // Checks `picks` (distinct configurations): those bracketed by two operations they hold
+        // are stable without solving; the others are solved in parallel and recorded in order.
+        let mut check_many = |picks: &[usize]| -> Result<Vec<bool>, StabilityError> {
+            let mut verdicts = vec![true; picks.len()];
+            let mut solve: Vec<(usize, usize)> = Vec::with_capacity(picks.len());
+            for (k, &c) in picks.iter().enumerate() {
+                match bracket {
+                    Some((a, b))
+                        if matrix.stable[c * n_ops + a] && matrix.stable[c * n_ops + b] =>
+                    {
+                        matrix.interpolated += 1;
+                    }
+                    _ => solve.push((k, c)),
+                }
             }
-            let outcome = prepared[c].conic_outcome(w)?;
-            matrix.record(c * n_ops + o, &outcome, false);
-            Ok(outcome.verdict.is_stable())
+            let outcomes = solve_parallel(&mut prepared, &solve, w)?;
+            for (&(k, c), outcome) in solve.iter().zip(&outcomes) {
+                matrix.record(c * n_ops + o, outcome, false);
+                verdicts[k] = outcome.verdict.is_stable();
+            }
+            Ok(verdicts)
         };
         let found: FoundStable = match &graph {
-            None => find_stable_configs_naive(configs.len(), &mut check)?,
-            Some(graph) if guided => {
-                find_stable_configs_guided(graph, prior.as_deref(), &mut check)?
+            None => {
+                let all: Vec<usize> = (0..configs.len()).collect();
+                let stable = check_many(&all)?;
+                find_stable_configs_naive(configs.len(), |c| Ok::<_, StabilityError>(stable[c]))?
             }
-            Some(graph) => find_stable_configs_containment(graph, rng, &mut check)?,
+            Some(graph) if guided => find_stable_configs_guided_batch(
+                graph,
+                prior.as_deref(),
+                guided_width(),
+                &mut check_many,
+            )?,
+            Some(graph) => {
+                find_stable_configs_containment(graph, rng, |c| Ok(check_many(&[c])?[0]))?
+            }
         };
         prior = Some(found.stable.clone());
         for (c, stable) in found.stable.iter().enumerate() {
@@ -208,4 +238,96 @@ pub fn check_contact_batch(
         matrix.blocked += found.blocked;
     }
     Ok(matrix)
+}
+
+/// Configurations solved per step of the guided order: 1 on one thread (exactly
+/// [`find_stable_configs_guided`](super::find_stable_configs_guided)'s picks), else two per thread,
+/// which balances steps whose picks need 1 and 4 primitive QPs (measured on the 2 cores here: the
+/// operation-graph bench) and solves about 0.1% more QPs.
+fn guided_width() -> usize {
+    match rayon::current_num_threads() {
+        0 | 1 => 1,
+        threads => 2 * threads,
+    }
+}
+
+/// The conic outcomes of configurations `solve[..].1` (distinct) under `w`, solved in parallel.
+fn solve_parallel(
+    prepared: &mut [PreparedContacts],
+    solve: &[(usize, usize)],
+    w: &[Vector6<f64>],
+) -> Result<Vec<ConicOutcome>, StabilityError> {
+    if solve.len() <= 1 {
+        return solve
+            .iter()
+            .map(|&(_, c)| prepared[c].conic_outcome(w))
+            .collect();
+    }
+    let mut wanted = vec![usize::MAX; prepared.len()];
+    for (slot, &(_, c)) in solve.iter().enumerate() {
+        wanted[c] = slot;
+    }
+    let mut picked: Vec<(usize, &mut PreparedContacts)> = prepared
+        .iter_mut()
+        .enumerate()
+        .filter(|(c, _)| wanted[*c] != usize::MAX)
+        .map(|(c, p)| (wanted[c], p))
+        .collect();
+    picked.sort_unstable_by_key(|(slot, _)| *slot);
+    picked
+        .par_iter_mut()
+        .map(|(_, p)| p.conic_outcome(w))
+        .collect()
+}
+
+#[cfg(test)]
+mod tests {
+    use rand::SeedableRng;
+    use rand_chacha::ChaCha8Rng;
+
+    use super::*;
+    use crate::experiments::config_changes::{TASKS, candidate_set};
+    use crate::graph::contact_candidates::ContactCandidateSettings;
+
+    /// The parallel batch gives the one-thread batch's matrix: naive entry for entry (margins,
+    /// failing primitives and counts too), containment verdict for verdict (only which
+    /// configurations are solved may differ).
+    #[test]
+    fn parallel_batches_equal_the_sequential_ones() {
+        let prepared = TASKS[3].prepare().unwrap();
+        let candidates =
+            candidate_set(&prepared, 120, 5, &ContactCandidateSettings::default()).unwrap();
+        let configs: Vec<_> = candidates
+            .iter()
+            .map(|c| c.contact_configuration(prepared.object.friction))
+            .collect();
+        let run = |threads: usize, strategy: FindStrategy| {
+            let pool = rayon::ThreadPoolBuilder::new()
+                .num_threads(threads)
+                .build()
+                .unwrap();
+            pool.install(|| {
+                check_contact_batch(
+                    &prepared.object,
+                    &configs,
+                    &prepared.operations,
+                    &GripLimits::thesis(),
+                    &CheckOptions::default(),
+                    strategy,
+                    &mut ChaCha8Rng::seed_from_u64(1),
+                )
+                .unwrap()
+            })
+        };
+        let containment = FindStrategy::Containment(ContainmentTolerance::default());
+        let naive = run(1, FindStrategy::Naive);
+        assert_eq!(run(3, FindStrategy::Naive), naive);
+        for threads in [1, 2, 3] {
+            let fast = run(threads, containment);
+            assert_eq!(fast.stable, naive.stable, "{threads} threads");
+            assert!(fast.problems_solved < naive.problems_solved);
+        }
+        let stable = naive.stable.iter().filter(|s| **s).count();
+        assert!(stable > 0 && stable < naive.stable.len(), "{stable}");
+    }
 }

@@ -193,6 +193,82 @@ pub fn find_stable_configs_guided<E>(
     Ok(found)
 }
 
+/// [`find_stable_configs_guided`] solving up to `width` configurations per step with one call of
+/// `check_many` (e.g. in parallel): the step's first pick is the guided one, each further pick the
+/// best remaining configuration that no earlier pick of the step contains or is contained by (so no
+/// pick's verdict could have been inferred from another's). With `width` 1 the picks are exactly
+/// those of [`find_stable_configs_guided`].
+///
+/// Exactness: as for [`find_stable_configs_guided`], every verdict is solved or inferred by
+/// Property 1 or 2 from a solved one, so with a `check_many` monotone under containment the result
+/// equals Algorithm 3's for every `width`.
+///
+/// # Complexity
+/// At most `graph.len()` checks, O(width graph.len()) per step and O(edges) bookkeeping.
+pub fn find_stable_configs_guided_batch<E>(
+    graph: &ContainmentGraph,
+    prior: Option<&[bool]>,
+    width: usize,
+    mut check_many: impl FnMut(&[usize]) -> Result<Vec<bool>, E>,
+) -> Result<FoundStable, E> {
+    let count = graph.len();
+    let width = width.max(1);
+    let mut found = FoundStable {
+        stable: vec![false; count],
+        checked: vec![false; count],
+        ..FoundStable::default()
+    };
+    let mut remaining = Remaining::new(count);
+    let mut counts = Counts::new(graph);
+    let mut excluded = vec![false; count];
+    let mut stable_solved = 0;
+    let mut picks: Vec<usize> = Vec::with_capacity(width);
+    while !remaining.items.is_empty() {
+        let rate = (stable_solved as f64 + 1.0) / (found.solved as f64 + 2.0);
+        picks.clear();
+        while picks.len() < width {
+            let q = best_pick_excluding(&remaining, &counts, prior, rate, &excluded);
+            if q == usize::MAX {
+                break;
+            }
+            picks.push(q);
+            excluded[q] = true;
+            for &n in graph.predecessors(q).iter().chain(graph.successors(q)) {
+                excluded[n] = true;
+            }
+        }
+        for &q in &picks {
+            excluded[q] = false;
+            for &n in graph.predecessors(q).iter().chain(graph.successors(q)) {
+                excluded[n] = false;
+            }
+        }
+        for &q in &picks {
+            take(&mut remaining, &mut counts, graph, q);
+        }
+        let verdicts = check_many(&picks)?;
+        for (&q, &stable) in picks.iter().zip(&verdicts) {
+            found.solved += 1;
+            found.checked[q] = true;
+            if stable {
+                stable_solved += 1;
+                found.stable[q] = true;
+                for &p in graph.predecessors(q) {
+                    if take(&mut remaining, &mut counts, graph, p) {
+                        found.stable[p] = true;
+                        found.activated += 1;
+                    }
+                }
+            } else {
+                for &s in graph.successors(q) {
+                    found.blocked += usize::from(take(&mut remaining, &mut counts, graph, s));
+                }
+            }
+        }
+    }
+    Ok(found)
+}
+
 fn take(
     remaining: &mut Remaining,
     counts: &mut Counts,
@@ -204,6 +280,32 @@ fn take(
         counts.remove(graph, i);
     }
     removed
+}
+
+/// [`best_pick`] among the remaining configurations not `excluded` (`usize::MAX` if none).
+fn best_pick_excluding(
+    remaining: &Remaining,
+    counts: &Counts,
+    prior: Option<&[bool]>,
+    rate: f64,
+    excluded: &[bool],
+) -> usize {
+    let score = |i: usize| {
+        let p = match prior {
+            Some(prior) if prior[i] => PRIOR_CONFIDENCE,
+            Some(_) => 1.0 - PRIOR_CONFIDENCE,
+            None => rate,
+        };
+        p * counts.predecessors[i] as f64 + (1.0 - p) * counts.successors[i] as f64
+    };
+    let mut best = (f64::NEG_INFINITY, usize::MAX);
+    for &i in remaining.items.iter().filter(|&&i| !excluded[i]) {
+        let s = score(i);
+        if s > best.0 || (s == best.0 && i < best.1) {
+            best = (s, i);
+        }
+    }
+    best.1
 }
 
 /// The remaining configuration of the largest expected number of decided others (lowest index on
@@ -284,6 +386,20 @@ mod guided_tests {
                     guided.solved + guided.activated + guided.blocked,
                     configs.len()
                 );
+                for width in [1, 2, 3, 8] {
+                    let batch = find_stable_configs_guided_batch(&graph, prior, width, |picks| {
+                        Ok::<_, ()>(picks.iter().map(|&i| truth[i]).collect())
+                    })
+                    .unwrap();
+                    assert_eq!(batch.stable, naive.stable, "width {width}");
+                    assert_eq!(
+                        batch.solved + batch.activated + batch.blocked,
+                        configs.len()
+                    );
+                    if width == 1 {
+                        assert_eq!(batch, guided, "width 1 is the guided order");
+                    }
+                }
             }
         }
     }
