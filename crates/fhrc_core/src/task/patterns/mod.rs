@@ -6,6 +6,7 @@ mod cutting;
 mod drilling;
 mod paths;
 mod puncturing;
+mod sketch;
 mod task_pattern;
 
 pub use assembly::{ChairAssembly, MIN_HOLE_SPACING, StoolFabrication, TableAssembly};
@@ -15,4 +16,5 @@ pub use board::{
 pub use cutting::{CircularCut, CrossCut, RectangularCut, SquareCut, WaveCut};
 pub use drilling::{DrillingAndCutting, DrillingGrid};
 pub use puncturing::{CircularPuncturing, MAX_PLACEMENT_ATTEMPTS, RandomPuncturing, VPuncturing};
+pub use sketch::{MIN_SKETCH_LENGTH, PointTool, Sketch, SketchBoard, SketchIssue, SketchShape};
 pub use task_pattern::TaskPattern;

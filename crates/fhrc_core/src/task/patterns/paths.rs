@@ -43,6 +43,20 @@ pub fn closed_polyline_samples(corners: &[Point2<f64>], count: usize) -> Vec<Pat
         .collect()
 }
 
+/// `count` samples of the open polyline through `points`, evenly spaced by arc length at
+/// `(k + 1/2) L / count`, each with the direction of its segment.
+pub fn open_polyline_samples(points: &[Point2<f64>], count: usize) -> Vec<PathSample> {
+    let segments: Vec<(Point2<f64>, Point2<f64>)> = points
+        .windows(2)
+        .map(|w| (w[0], w[1]))
+        .filter(|(a, b)| (b - a).norm() > 0.0)
+        .collect();
+    let length: f64 = segments.iter().map(|(a, b)| (b - a).norm()).sum();
+    (0..count)
+        .map(|k| sample_at_arc_length(&segments, (k as f64 + 0.5) * length / count as f64))
+        .collect()
+}
+
 fn sample_at_arc_length(segments: &[(Point2<f64>, Point2<f64>)], mut s: f64) -> PathSample {
     let last = segments.len().saturating_sub(1);
     for (i, (a, b)) in segments.iter().enumerate() {
