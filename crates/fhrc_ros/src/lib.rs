@@ -8,6 +8,7 @@
 //! - [`config`]: YAML configuration with `--set key=value` overrides;
 //! - [`topics`]: typed publishers and subscriptions on absolute names;
 //! - [`execute_client`]: the action `/fhrc/execute_plan`, with feedback;
+//! - [`plan_picture`]: a plan drawn on its board (SVG);
 //! - [`names`]: the topic, service and action names of the ROS graph;
 //! - [`convert`]: `fhrc_msgs` <-> `fhrc_core` conversions, with errors that name the field.
 
@@ -16,6 +17,7 @@ pub mod config;
 pub mod convert;
 pub mod execute_client;
 pub mod names;
+pub mod plan_picture;
 pub mod qos;
 pub mod service;
 pub mod stability_client;

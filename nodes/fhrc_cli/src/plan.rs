@@ -5,18 +5,11 @@ use std::process::ExitCode;
 use std::time::Duration;
 
 use clap::{Args, ValueEnum};
-use fhrc_core::graph::picture::PictureStyle;
-use fhrc_core::graph::{SequenceStep, StableSequence, plan_picture};
-use fhrc_core::robot::RobotModel;
 use fhrc_core::task::{ModelledOperation, ObjectDescription, OperationLibrary, model_task};
-use fhrc_msgs::msg::ManipulationPlan;
 use fhrc_msgs::srv::{
     GetTaskRequest, GetTaskResponse, PlanTaskRequest as Request, PlanTaskResponse as Response,
 };
-use fhrc_ros::convert::{
-    BaxterArms, candidate_from_msg, modelled_operation_from_msg, object_from_msg, task_from_msg,
-    task_to_msg,
-};
+use fhrc_ros::convert::{modelled_operation_from_msg, object_from_msg, task_from_msg, task_to_msg};
 use fhrc_ros::service::{CallOptions, call, create_client};
 use fhrc_ros::{NodeArgs, RosNode, config, names};
 
@@ -292,7 +285,7 @@ fn report(reply: &Response, plan: &PlanArgs, view: Option<TaskView>) -> Result<E
         return Ok(ExitCode::from(1));
     }
     if let (Some(path), Some(view)) = (&plan.svg, view) {
-        let svg = draw(&reply.plan, &view)?;
+        let svg = fhrc_ros::plan_picture::plan_svg(&reply.plan, &view.object, &view.operations)?;
         std::fs::write(path, svg).map_err(|e| format!("writing {}: {e}", path.display()))?;
         if !plan.json {
             println!("picture: {}", path.display());
@@ -368,44 +361,4 @@ fn motion_summary(t: &fhrc_msgs::msg::Transition) -> String {
         t.trajectory.points.len(),
         t.gripper_events.len()
     )
-}
-
-/// The plan's picture: its configurations as candidates, its steps as a sequence.
-fn draw(plan: &ManipulationPlan, view: &TaskView) -> Result<String, String> {
-    let model = RobotModel::baxter().map_err(|e| e.to_string())?;
-    let arms = BaxterArms::new(&model).map_err(|e| e.to_string())?;
-    let candidates = plan
-        .configurations
-        .iter()
-        .enumerate()
-        .map(|(i, c)| candidate_from_msg(c, &format!("plan.configurations[{i}]"), &arms))
-        .collect::<Result<Vec<_>, _>>()
-        .map_err(|e| e.to_string())?;
-    let steps = plan
-        .steps
-        .iter()
-        .map(|s| {
-            let first = s.operation_indices.first().copied().unwrap_or(0) as usize;
-            SequenceStep {
-                candidate: s.configuration_index as usize,
-                operations: first..first + s.operation_indices.len(),
-            }
-        })
-        .collect();
-    let sequence = StableSequence {
-        steps,
-        regrasps: plan.regrasp_count,
-        configuration_changes: plan.configuration_changes,
-    };
-    let title = format!("{}: {} operations", plan.task_id, view.operations.len());
-    let picture = plan_picture(
-        &title,
-        &view.object,
-        &view.operations,
-        &candidates,
-        &sequence,
-    );
-    picture
-        .to_svg(&PictureStyle::default())
-        .map_err(|e| e.to_string())
 }

@@ -65,6 +65,48 @@ impl OperationLibrary {
     }
 }
 
+impl OperationLibrary {
+    /// The library with `kind`'s model replaced by `model`, checked as a library file's entry
+    /// would be (thesis §4.1.2: `fz > 0`, `fx, fy >= 0`, `3 <= nF <= 64`). Custom operations
+    /// have no library model: asking for one is an error.
+    pub fn with_model(
+        &self,
+        kind: OperationType,
+        model: OperationModel,
+    ) -> Result<Self, TaskError> {
+        if kind == OperationType::Custom {
+            return Err(TaskError::MissingModel {
+                field: "kind".to_owned(),
+                kind,
+            });
+        }
+        model.validate()?;
+        let mut library = self.clone();
+        library.models[usize::from(kind.code())] = Some(model);
+        Ok(library)
+    }
+
+    /// The library as the YAML [`Self::from_yaml_str`] reads, every model with its `nF`.
+    pub fn to_yaml_string(&self) -> String {
+        let mut text = format!(
+            "default_primitives: {}\n\nmodels:\n",
+            self.default_primitives
+        );
+        for (kind, m) in self.models() {
+            text.push_str(&format!(
+                "  {}:\n    fz: {:?}\n    fx: {:?}\n    fy: {:?}\n    tz: {:?}\n    n_primitives: {}\n",
+                kind.name(),
+                m.fz,
+                m.fx,
+                m.fy,
+                m.tz,
+                m.n_primitives
+            ));
+        }
+        text
+    }
+}
+
 impl Default for OperationLibrary {
     /// The thesis library, [`OperationLibrary::thesis`].
     fn default() -> Self {
@@ -154,6 +196,30 @@ mod tests {
     use crate::task::TaskErrorKind;
 
     const CONFIG: &str = include_str!("../../../../config/operations.yaml");
+
+    #[test]
+    fn edited_library_reads_back_from_its_yaml() {
+        let model = OperationModel {
+            n_primitives: 6,
+            ..OperationModel::new(30.0, 1.5, 2.5)
+        };
+        let edited = OperationLibrary::thesis()
+            .with_model(OperationType::Drilling, model)
+            .unwrap();
+        assert_eq!(edited.model(OperationType::Drilling), Some(&model));
+        let text = edited.to_yaml_string();
+        assert_eq!(OperationLibrary::from_yaml_str(&text), Ok(edited));
+    }
+
+    #[test]
+    fn edits_are_checked() {
+        let library = OperationLibrary::thesis();
+        let bad = OperationModel::new(-1.0, 1.0, 1.0);
+        let error = library.with_model(OperationType::Cutting, bad).unwrap_err();
+        assert_eq!(error.kind(), TaskErrorKind::BadModel);
+        let custom = library.with_model(OperationType::Custom, OperationModel::new(1.0, 0.0, 0.0));
+        assert_eq!(custom.unwrap_err().kind(), TaskErrorKind::MissingModel);
+    }
 
     #[test]
     fn config_file_equals_thesis_library() {
