@@ -13,4 +13,5 @@ nodes:
   - name: operation_graph_planner
   - name: baxter_bridge  # enables the robot when a plan arrives (as baxter_tools' enable_robot.py -e)
     args: ["--set", "enable_robot=true"]
+  - name: task_console   # the web page: http://127.0.0.1:8080 (port in config/task_console.yaml)
   - name: sim_baxter     # the simulated robot; leave it out (--without sim_baxter) on a real cell

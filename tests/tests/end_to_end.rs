@@ -64,7 +64,7 @@ const PATH_TOLERANCE: f64 = 0.05;
 
 /// The suite as `fhrc launch` starts it, on its own domain.
 fn start_suite(domain: u16) -> NodeProcess {
-    start_suite_with(domain, &[], 7)
+    start_suite_with(domain, &[], 8)
 }
 
 /// `fhrc launch <args>`, waiting for its `nodes` to be ready.
@@ -383,7 +383,7 @@ async fn committed_bags_drive_the_running_suite_and_a_planner_killed_mid_executi
 
 async fn committed_bags_scenario() {
     let domain = fresh_domain();
-    let suite = start_suite_with(domain, &["--without", "operation_graph_planner"], 6);
+    let suite = start_suite_with(domain, &["--without", "operation_graph_planner"], 7);
     let planner = NodeProcess::spawn("operation_graph_planner", &[], domain, &[]);
     planner.wait_ready();
     let bags = workspace_root().join("tests/bags");

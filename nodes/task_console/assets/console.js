@@ -94,16 +94,19 @@ function drawBoardOutline(svg, board) {
   svgElement("line", { x1: 0, y1: -0.02, x2: 0, y2: 0.02, class: "axis" }, svg);
 }
 
-function drawOperation(svg, op, cls) {
+function drawOperation(svg, op, cls, index) {
+  const group = svgElement("g", { class: `operation ${cls}`, "data-index": index }, svg);
   const [x, y] = op.at;
   if (op.kind === "cutting") {
     const [dx, dy] = op.direction;
     const l = 0.012;
-    svgElement("line", { x1: x - dx * l, y1: -(y - dy * l), x2: x + dx * l, y2: -(y + dy * l), class: `op cut ${cls}` }, svg);
-    svgElement("circle", { cx: x + dx * l, cy: -(y + dy * l), r: 0.003, class: `op tip ${cls}` }, svg);
+    svgElement("line", { x1: x - dx * l, y1: -(y - dy * l), x2: x + dx * l, y2: -(y + dy * l), class: `op cut ${cls}` }, group);
+    svgElement("circle", { cx: x + dx * l, cy: -(y + dy * l), r: 0.003, class: `op tip ${cls}` }, group);
   } else {
-    svgElement("circle", { cx: x, cy: -y, r: 0.006, class: `op push ${op.kind} ${cls}` }, svg);
+    svgElement("circle", { cx: x, cy: -y, r: 0.006, class: `op push ${op.kind} ${cls}` }, group);
   }
+  const title = svgElement("title", {}, group);
+  title.textContent = `${index + 1}: ${op.name}`;
 }
 
 function shapeIssue(k) {
@@ -139,7 +142,7 @@ function renderBoard() {
   const svg = $("board");
   drawBoardOutline(svg, boardSketch());
   page.shapes.forEach((shape, k) => drawShape(svg, shape, k));
-  page.preview.operations.forEach((op) => drawOperation(svg, op, "planned"));
+  page.preview.operations.forEach((op, k) => drawOperation(svg, op, "planned", k));
   page.pending.forEach((p) => svgElement("circle", { cx: p[0], cy: -p[1], r: 0.005, class: "pending" }, svg));
   if (page.pending.length > 1) {
     const points = page.pending.map((p) => `${p[0]},${-p[1]}`).join(" ");
@@ -404,7 +407,8 @@ function renderPerform(state) {
   const waiting = e.running && e.phase === "waiting_for_operator";
   $("regrasp").disabled = !waiting;
   $("regrasp").classList.toggle("ready", waiting);
-  $("step").textContent = e.running || e.result ? `step ${e.step} of ${e.total_steps}` : "";
+  $("step").textContent = e.running || e.result ? `step ${Math.min(e.step + 1, e.total_steps)} of ${e.total_steps}` : "";
+  if (e.running && $("execute-message").textContent === "starting…") setMessage("execute-message", "");
   $("prompt").textContent = e.running ? (waiting ? e.prompt : "the robot is moving: keep clear") : "";
   $("phase").textContent = e.running ? `phase: ${e.phase}` : "";
   if (e.result) setMessage("execute-message", e.failed ? `stopped: ${e.result}` : `done: ${e.result}`, e.failed);
@@ -420,12 +424,12 @@ function renderPerformBoard(state) {
   const now = new Set(e.running ? e.operations : []);
   const done = new Set();
   if (state.plan) {
-    const current = e.result && !e.failed ? state.plan.steps.length : e.step - 1;
+    const current = e.result && !e.failed ? state.plan.steps.length : e.step;
     state.plan.steps.slice(0, Math.max(current, 0)).forEach((s) => s.operations.forEach((o) => done.add(o)));
   }
   task.operations.forEach((op, k) => {
     const cls = now.has(k) ? "now" : done.has(k) ? "done" : "later";
-    drawOperation(svg, op, cls);
+    drawOperation(svg, op, cls, k);
   });
 }
 

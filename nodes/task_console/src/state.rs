@@ -96,7 +96,7 @@ pub struct StepView {
 pub struct ExecutionState {
     /// A goal is running.
     pub running: bool,
-    /// The current step (1-based), 0 before the first.
+    /// The current step, 0-based as the bridge counts them.
     pub step: u32,
     /// Steps in the plan.
     pub total_steps: u32,
