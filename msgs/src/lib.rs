@@ -66,6 +66,7 @@ macro_rules! for_all_interfaces {
             $crate::std_msgs::Header,
             $crate::std_msgs::ColorRGBA,
             $crate::std_msgs::Bool,
+            $crate::std_msgs::StringMsg,
             $crate::geometry_msgs::Point,
             $crate::geometry_msgs::Quaternion,
             $crate::geometry_msgs::Vector3,

@@ -39,3 +39,13 @@ ros_interface! {
         pub data: bool,
     }
 }
+
+ros_interface! {
+    /// A string: `std_msgs/msg/String` (`/robot_description`, the URDF text that
+    /// robot_state_publisher publishes). Named `StringMsg` so that it does not shadow Rust's
+    /// `String`.
+    #[derive(Default)]
+    pub struct StringMsg("std_msgs", "msg", "String") {
+        pub data: String,
+    }
+}

@@ -14,8 +14,8 @@ use std::fmt::Debug;
 
 use byteorder::LittleEndian;
 use fhrc_msgs::{
-    RosInterface, action, all_interfaces, baxter_core_msgs, msg, sensor_msgs, srv, tf2_msgs,
-    trajectory_msgs, visualization_msgs,
+    RosInterface, action, all_interfaces, baxter_core_msgs, msg, sensor_msgs, srv, std_msgs,
+    tf2_msgs, trajectory_msgs, visualization_msgs,
 };
 use serde::Serialize;
 use serde::de::DeserializeOwned;
@@ -332,6 +332,7 @@ fn golden_fixture_has_the_required_samples() {
         full_name::<visualization_msgs::Marker>(),
         full_name::<visualization_msgs::MarkerArray>(),
         full_name::<tf2_msgs::TFMessage>(),
+        full_name::<std_msgs::StringMsg>(),
         full_name::<trajectory_msgs::JointTrajectory>(),
         full_name::<baxter_core_msgs::JointCommand>(),
         full_name::<baxter_core_msgs::EndEffectorCommand>(),

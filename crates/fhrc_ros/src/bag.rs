@@ -113,6 +113,9 @@ pub const KNOWN_TOPICS: &[(&str, &str)] = &[
     (names::TASK_STATUS, "fhrc_msgs/msg/TaskStatus"),
     (names::TASKS, "fhrc_msgs/msg/ModelledTask"),
     (names::MARKERS, "visualization_msgs/msg/MarkerArray"),
+    (names::TF, "tf2_msgs/msg/TFMessage"),
+    (names::TF_STATIC, "tf2_msgs/msg/TFMessage"),
+    (names::ROBOT_DESCRIPTION, "std_msgs/msg/String"),
     (names::PLAN_PROGRESS, "fhrc_msgs/msg/PlanProgress"),
     (names::OPERATOR, "fhrc_msgs/msg/OperatorCommand"),
     ("/fhrc/operator_prompt", "fhrc_msgs/msg/OperatorPrompt"),
@@ -205,7 +208,10 @@ pub fn message_type_name(type_name: &str) -> Result<MessageTypeName, BagToolErro
 
 /// The QoS fhrc's publishers offer on `topic` (what a bag records as `offered_qos_profiles`).
 pub fn offered_qos(topic: &str) -> fhrc_bag::QosProfile {
-    fhrc_bag::QosProfile::reliable(10, topic == names::TASKS)
+    match topic {
+        names::TF_STATIC | names::ROBOT_DESCRIPTION => fhrc_bag::QosProfile::reliable(1, true),
+        _ => fhrc_bag::QosProfile::reliable(10, topic == names::TASKS),
+    }
 }
 
 /// The playback profile of a topic, rosbag2's rule: the recorded profile when every recorded
@@ -515,6 +521,9 @@ mod tests {
             names::TASK,
             names::TASKS,
             names::OPERATOR,
+            names::TF,
+            names::TF_STATIC,
+            names::ROBOT_DESCRIPTION,
             "/robot/joint_states",
         ] {
             let type_name = known_topic_type(topic).unwrap();

@@ -10,6 +10,7 @@
 //! - [`execute_client`]: the action `/fhrc/execute_plan`, with feedback;
 //! - [`plan_picture`]: a plan drawn on its board (SVG);
 //! - [`names`]: the topic, service and action names of the ROS graph;
+//! - [`tf`]: the tf2 frames of a plan (`/tf_static`, `/tf`);
 //! - [`convert`]: `fhrc_msgs` <-> `fhrc_core` conversions, with errors that name the field.
 
 pub mod bag;
@@ -22,6 +23,7 @@ pub mod qos;
 pub mod service;
 pub mod stability_client;
 pub mod startup;
+pub mod tf;
 pub mod topics;
 
 pub use startup::{NodeArgs, RosNode, StartError};

@@ -28,3 +28,12 @@ pub const EXECUTE_PLAN: &str = "/fhrc/execute_plan";
 pub const OPERATOR_PROMPT: &str = "/fhrc/operator_prompt";
 /// std_msgs/Bool: `true` stops any execution at once, the robot holding where it is.
 pub const STOP: &str = "/fhrc/stop";
+/// tf2_msgs/TFMessage: dynamic transforms (baxter_bridge: `base -> fhrc_object -> fhrc_grasp_<side>`
+/// while a plan runs). tf2 frame names carry no leading slash.
+pub const TF: &str = "/tf";
+/// tf2_msgs/TFMessage, transient-local keep-last 1 (tf2's static profile): the planner's frames of
+/// the latest plan, `base -> fhrc_step<k>_object -> fhrc_step<k>_grasp_<side>`.
+pub const TF_STATIC: &str = "/tf_static";
+/// std_msgs/String, transient-local keep-last 1: the robot's URDF, as robot_state_publisher
+/// publishes it (baxter_bridge publishes `urdf/baxter.urdf` here).
+pub const ROBOT_DESCRIPTION: &str = "/robot_description";

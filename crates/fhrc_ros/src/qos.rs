@@ -17,6 +17,17 @@ pub fn latched() -> QosProfile {
     reliable(Durability::TransientLocal, 10)
 }
 
+/// The newest sample only, latched: reliable, transient-local, keep-last 1. tf2's
+/// `/tf_static` profile (`StaticBroadcasterQoS`) and robot_state_publisher's `/robot_description`.
+pub fn latest_latched() -> QosProfile {
+    reliable(Durability::TransientLocal, 1)
+}
+
+/// tf2's `/tf` profile (`DynamicBroadcasterQoS`): reliable, volatile, keep-last 100.
+pub fn tf() -> QosProfile {
+    reliable(Durability::Volatile, 100)
+}
+
 /// ROS 2's service profile: reliable, volatile, keep-last 10.
 pub fn service() -> QosProfile {
     reliable(Durability::Volatile, 10)

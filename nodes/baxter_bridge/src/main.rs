@@ -7,6 +7,7 @@ mod execution;
 mod limits;
 mod node;
 mod robot_view;
+mod rviz;
 mod script;
 mod settings;
 

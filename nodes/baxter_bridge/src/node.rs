@@ -1,6 +1,7 @@
 //! The ROS side of baxter_bridge: the action server `/fhrc/execute_plan`, the robot's own
 //! command and state topics, the person's buttons, the stop topic and a fixed-rate loop that
-//! steps the running [`Execution`].
+//! steps the running [`Execution`]; what RViz needs (`/robot_description`, `/tf`) is in
+//! [`crate::rviz`].
 use std::collections::VecDeque;
 use std::sync::Arc;
 use std::time::{Duration, Instant};
@@ -25,6 +26,7 @@ use crate::display::{self, Prompt};
 use crate::execution::{Execution, SENDER, Tick, side_name};
 use crate::limits::{ARM_DOF, ARM_JOINTS, ArmJoints};
 use crate::robot_view::RobotView;
+use crate::rviz::{PlanFrames, RvizOutputs};
 use crate::script::{ArmPositions, compile};
 use crate::settings::Settings;
 
@@ -49,6 +51,7 @@ struct Outputs {
     xdisplay: Publisher<Image>,
     enable: Publisher<Bool>,
     prompt: Publisher<OperatorPrompt>,
+    rviz: RvizOutputs,
 }
 
 /// The goal being executed.
@@ -58,6 +61,7 @@ struct Running {
     task_id: String,
     done_operations: Vec<u32>,
     last_dry_run_print: Option<Instant>,
+    frames: PlanFrames,
 }
 
 /// Everything the loop owns.
@@ -85,7 +89,7 @@ pub async fn run(args: &NodeArgs) -> Result<(), StartError> {
     let mut ros = RosNode::start(args, "baxter_bridge")?;
     let log = ros.logger();
     let inputs = create_inputs(&mut ros.node)?;
-    let outputs = create_outputs(&mut ros.node)?;
+    let outputs = create_outputs(&mut ros.node, &settings.urdf_path())?;
     let server = Arc::new(create_server(&mut ros.node, ros.mapping)?);
     log.info(&format!(
         "ready: {} on {} at {} Hz{}",
@@ -136,7 +140,7 @@ fn create_inputs(node: &mut Node) -> Result<Inputs, StartError> {
     })
 }
 
-fn create_outputs(node: &mut Node) -> Result<Outputs, StartError> {
+fn create_outputs(node: &mut Node, urdf: &std::path::Path) -> Result<Outputs, StartError> {
     Ok(Outputs {
         joint_commands: [
             advertise(node, "/robot/limb/left/joint_command")?,
@@ -149,6 +153,7 @@ fn create_outputs(node: &mut Node) -> Result<Outputs, StartError> {
         xdisplay: advertise(node, "/robot/xdisplay")?,
         enable: advertise(node, "/robot/set_super_enable")?,
         prompt: advertise_with(node, names::OPERATOR_PROMPT, qos::latched())?,
+        rviz: RvizOutputs::create(node, urdf)?,
     })
 }
 
@@ -247,6 +252,7 @@ impl Bridge {
             Err(e) => return self.log.warn(&format!("could not start a goal: {e:?}")),
         };
         let task_id = goal.plan.task_id.clone();
+        let frames = PlanFrames::new(&goal.plan);
         let started = compile(&goal.plan, &self.joints)
             .map_err(|e| ExecutePlanResult {
                 error_code: ExecutePlanResult::ERROR_BAD_PLAN,
@@ -276,6 +282,7 @@ impl Bridge {
                     task_id,
                     done_operations: Vec::new(),
                     last_dry_run_print: None,
+                    frames,
                 });
             }
             Err(outcome) => finish(server, executing, outcome, &self.log),
@@ -381,6 +388,7 @@ impl Bridge {
         };
         let now = Instant::now();
         let tick = running.execution.tick(&self.view, now);
+        running.frames.on_tick(&tick, now, &outputs.rviz, &self.log);
         if self.settings.dry_run
             && let Some(command) = &tick.command
         {

@@ -1,6 +1,7 @@
 //! operation_graph_planner: serves `/fhrc/plan`, the minimal sequence of stable configurations
 //! for a forceful task (thesis chapters 5 and 6, Algorithms 1 and 2).
 mod comfort_steps;
+mod markers;
 mod motions;
 mod node;
 mod plan_msg;

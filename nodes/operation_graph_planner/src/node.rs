@@ -1,7 +1,7 @@
 //! The ROS side of operation_graph_planner: the task cache from `/fhrc/tasks`, `/fhrc/plan`
-//! requests answered one at a time, progress on `/fhrc/plan_progress`, markers on `/fhrc/markers`,
-//! and the services it calls (`/fhrc/check_stability`, `/fhrc/plan_regrasp`,
-//! `/fhrc/optimise_comfort`).
+//! requests answered one at a time, progress on `/fhrc/plan_progress`, the latest plan for RViz
+//! (markers on `/fhrc/markers`, its step frames on `/tf_static`), and the services it calls
+//! (`/fhrc/check_stability`, `/fhrc/plan_regrasp`, `/fhrc/optimise_comfort`).
 use std::collections::HashMap;
 use std::sync::Arc;
 use std::time::{Duration, Instant};
@@ -9,24 +9,27 @@ use std::time::{Duration, Instant};
 use fhrc_core::graph::{Candidate, ContactKeys, StableTable};
 use fhrc_core::robot::RobotModel;
 use fhrc_core::robot::collision::Environment;
+use fhrc_msgs::builtin_interfaces::Time;
 use fhrc_msgs::msg::{ManipulationPlan, ModelledTask, PlanProgress};
 use fhrc_msgs::srv::{
     CheckStabilityRequest, CheckStabilityResponse, GetTaskRequest, GetTaskResponse,
     OptimiseComfortRequest, OptimiseComfortResponse, PlanRegraspRequest, PlanRegraspResponse,
     PlanTaskRequest as Request, PlanTaskResponse as Response,
 };
+use fhrc_msgs::tf2_msgs::TFMessage;
 use fhrc_msgs::visualization_msgs::MarkerArray;
 use fhrc_ros::convert::{Thinning, modelled_operation_to_msg, object_to_msg};
 use fhrc_ros::service::{CallError, CallOptions, call};
 use fhrc_ros::stability_client::{DEFAULT_MAX_ENTRIES, check_stability_batched};
 use fhrc_ros::startup::{NodeLog, StartError, entity_error, shutdown_signal};
-use fhrc_ros::topics::{advertise, subscribe_with};
+use fhrc_ros::topics::{advertise, advertise_with, subscribe_with};
 use fhrc_ros::{NodeArgs, RosNode, config, names, qos, service};
 use ros2_client::{Client, Node, Publisher, Server, Subscription};
 
 use crate::comfort_steps;
+use crate::markers::{PlanView, plan_markers, view_steps};
 use crate::motions::neutral_start;
-use crate::plan_msg::{PlanParts, PlannedTransition, plan_markers, plan_to_msg};
+use crate::plan_msg::{PlanParts, PlannedTransition, plan_to_msg};
 use crate::planning::{ContactMode, Failure, PlanInput, Planned, Planning};
 use crate::settings::Settings;
 
@@ -38,6 +41,7 @@ struct Endpoints {
     plan: Server<Request, Response>,
     progress: Publisher<PlanProgress>,
     markers: Publisher<MarkerArray>,
+    tf_static: Publisher<TFMessage>,
     stability: Client<CheckStabilityRequest, CheckStabilityResponse>,
     get_task: Client<GetTaskRequest, GetTaskResponse>,
     regrasp: Client<PlanRegraspRequest, PlanRegraspResponse>,
@@ -88,6 +92,7 @@ fn create_endpoints(
         plan: service::create_server(node, mapping, names::PLAN)?,
         progress: advertise(node, names::PLAN_PROGRESS)?,
         markers: advertise(node, names::MARKERS)?,
+        tf_static: advertise_with(node, names::TF_STATIC, qos::latest_latched())?,
         stability: service::create_client(node, mapping, names::CHECK_STABILITY)?,
         get_task: service::create_client(node, mapping, names::GET_TASK)?,
         regrasp: service::create_client(node, mapping, names::PLAN_REGRASP)?,
@@ -262,11 +267,6 @@ impl<'a> PlanRun<'a> {
         let sequence = planned.sequence;
         let (from_start, transitions) =
             planned.transitions.unwrap_or((start.is_some(), Vec::new()));
-        let size = object_size(&input);
-        let _ =
-            self.endpoints
-                .markers
-                .publish(plan_markers(&sequence, &all, &input.operations, size));
         let parts = PlanParts {
             task_id: &input.task_id,
             candidates: &all,
@@ -295,6 +295,7 @@ impl<'a> PlanRun<'a> {
         } else {
             String::new()
         };
+        self.publish_view(&plan, &input, &environment);
         self.progress("done", 1.0, "planned");
         let message = format!(
             "{} configurations, {} regrasps, {} configuration changes for {} operations{}{}",
@@ -476,6 +477,30 @@ impl<'a> PlanRun<'a> {
             .push((first.to_owned(), (total - seconds).max(0.0)));
         self.layers.push((second.to_owned(), seconds));
         self.clock = Instant::now();
+    }
+
+    /// The plan for RViz: its markers on `/fhrc/markers`, its step frames on `/tf_static`.
+    fn publish_view(&self, plan: &ManipulationPlan, input: &PlanInput, environment: &Environment) {
+        match view_steps(plan, self.planning.arms()) {
+            Ok(steps) => {
+                let view = PlanView {
+                    steps: &steps,
+                    operations: &input.operations,
+                    object_size: object_size(input),
+                    environment,
+                };
+                if let Err(e) = self.endpoints.markers.publish(plan_markers(&view)) {
+                    self.log
+                        .warn(&format!("could not publish the markers: {e:?}"));
+                }
+            }
+            Err(e) => self.log.warn(&format!("no markers for the plan: {e}")),
+        }
+        let frames = fhrc_ros::tf::plan_static_transforms(plan, Time::now());
+        if let Err(e) = self.endpoints.tf_static.publish(frames) {
+            self.log
+                .warn(&format!("could not publish the plan's frames: {e:?}"));
+        }
     }
 
     fn environment(&self, input: &PlanInput) -> Result<Environment, Failure> {

@@ -1,18 +1,15 @@
-//! The reply's ManipulationPlan and the RViz markers of a plan.
+//! The reply's ManipulationPlan (its RViz markers: [`crate::markers`]).
 use fhrc_core::graph::{Candidate, ContactKeys, LinkWeight, StableSequence};
 use fhrc_core::regrasp::TransitionMotion;
 use fhrc_core::stability::Side;
 use fhrc_core::task::ModelledOperation;
 use fhrc_msgs::builtin_interfaces::Duration;
-use fhrc_msgs::geometry_msgs::Vector3;
 use fhrc_msgs::msg::{GripperEvent, ManipulationPlan, PlanStep, Transition};
-use fhrc_msgs::std_msgs::{ColorRGBA, Header};
-use fhrc_msgs::visualization_msgs::{Marker, MarkerArray};
+use fhrc_msgs::std_msgs::Header;
 use fhrc_ros::convert::{
     BaxterArms, Thinning, bimanual_joint_names, candidate_to_msg, gripper_event_to_msg,
-    point_to_msg, pose_to_msg, trajectory_to_msg,
+    trajectory_to_msg,
 };
-use nalgebra::{Point3, Vector3 as V3};
 
 /// A planned transition: its motion for both arms with the gripper events, when motions are
 /// planned.
@@ -167,101 +164,4 @@ fn gripper_events(a: &Candidate, b: &Candidate) -> Vec<GripperEvent> {
         }
     }
     events
-}
-
-const PALETTE: [(f32, f32, f32); 8] = [
-    (0.90, 0.10, 0.10),
-    (0.10, 0.45, 0.85),
-    (0.15, 0.65, 0.20),
-    (0.95, 0.55, 0.05),
-    (0.55, 0.20, 0.70),
-    (0.05, 0.65, 0.65),
-    (0.80, 0.20, 0.55),
-    (0.45, 0.45, 0.10),
-];
-
-fn colour(k: usize, alpha: f32) -> ColorRGBA {
-    let (r, g, b) = PALETTE[k % PALETTE.len()];
-    ColorRGBA { r, g, b, a: alpha }
-}
-
-fn vector(x: f64, y: f64, z: f64) -> Vector3 {
-    Vector3 { x, y, z }
-}
-
-/// RViz markers of a plan in `base`: the object at each step's pose (translucent, in the step's
-/// colour), each operation as an arrow along its tool axis in the colour of the step that covers it,
-/// and each gripper contact as a small cube.
-pub fn plan_markers(
-    sequence: &StableSequence,
-    candidates: &[Candidate],
-    operations: &[ModelledOperation],
-    size: [f64; 3],
-) -> MarkerArray {
-    let header = |frame: &str| Header {
-        frame_id: frame.to_owned(),
-        ..Header::default()
-    };
-    let mut markers = vec![Marker {
-        header: header("base"),
-        ns: "fhrc_plan".into(),
-        action: Marker::DELETEALL,
-        ..Default::default()
-    }];
-    let mut id = 0;
-    let mut next_id = || {
-        id += 1;
-        id
-    };
-    for (k, step) in sequence.steps.iter().enumerate() {
-        let candidate = &candidates[step.candidate];
-        let pose = candidate.object_pose;
-        markers.push(Marker {
-            header: header("base"),
-            ns: "fhrc_plan/object".into(),
-            id: next_id(),
-            r#type: Marker::CUBE,
-            pose: pose_to_msg(&pose),
-            scale: vector(size[0], size[1], size[2]),
-            color: colour(k, 0.35),
-            ..Default::default()
-        });
-        for o in step.operations.clone() {
-            let tool = pose * operations[o].operation.pose;
-            let tip = tool.translation.vector;
-            let tail = tip - tool.rotation * V3::z() * 0.08;
-            markers.push(Marker {
-                header: header("base"),
-                ns: "fhrc_plan/operations".into(),
-                id: next_id(),
-                r#type: Marker::ARROW,
-                points: vec![
-                    point_to_msg(&Point3::from(tail)),
-                    point_to_msg(&Point3::from(tip)),
-                ],
-                scale: vector(0.008, 0.016, 0.02),
-                color: colour(k, 1.0),
-                ..Default::default()
-            });
-        }
-        for (_, arm) in candidate.touching_arms() {
-            let contact = match arm.contact {
-                fhrc_core::graph::ArmContact::Grasp(p) | fhrc_core::graph::ArmContact::Press(p) => {
-                    p
-                }
-                fhrc_core::graph::ArmContact::Free => continue,
-            };
-            markers.push(Marker {
-                header: header("base"),
-                ns: "fhrc_plan/grippers".into(),
-                id: next_id(),
-                r#type: Marker::CUBE,
-                pose: pose_to_msg(&(pose * contact)),
-                scale: vector(0.03, 0.06, 0.03),
-                color: colour(k, 0.9),
-                ..Default::default()
-            });
-        }
-    }
-    MarkerArray { markers }
 }
