@@ -8,7 +8,8 @@
 //            pressing Regrasp at every prompt; the page is checked at each stage. CONSOLE_TEST_CONTACTS,
 //            CONSOLE_TEST_SAMPLES and CONSOLE_TEST_MASS change the planning problem.
 //   down     only task_intake runs: the page says the planner and the bridge are not running and
-//            keeps planning and performing off, while drawing and confirming still work.
+//            keeps planning and performing off, while drawing and confirming still work; expert
+//            mode refuses a bad operation model and saves a good one.
 //
 // Exit 0 when every check passed; the screenshots stay in <screenshot dir>.
 import { chromium } from "playwright-core";
@@ -225,6 +226,23 @@ async function down(browser) {
   const refused = await page.evaluate(async () => (await fetch("/api/execute", { method: "POST", body: "{}" })).status);
   check(refused === 409, "the API refuses to execute without a plan");
   await shot(page, "planner-and-bridge-down");
+  await editsModels(page);
+}
+
+/** Expert mode refuses a negative force and saves a valid model. */
+async function editsModels(page) {
+  await page.check("#expert");
+  const fz = page.locator('#models tr[data-kind="cutting"] input[data-key="fz"]');
+  await fz.fill("-5");
+  await page.locator("#save-models").click();
+  await waitText(page, "#models-message", /fz/);
+  check(await page.locator("#models-message.error").count() === 1, "a negative fz is refused");
+  await fz.fill("50");
+  await page.locator("#save-models").click();
+  await waitText(page, "#models-message", /^saved/);
+  const saved = await page.evaluate(async () => (await (await fetch("/api/models")).json())[0].fz);
+  check(saved === 50, "the edited cutting model is saved");
+  await shot(page, "expert-mode");
 }
 
 const browser = await chromium.launch({

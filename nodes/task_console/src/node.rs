@@ -48,7 +48,7 @@ pub async fn run(args: &NodeArgs) -> Result<(), StartError> {
     let _ = listening.await;
     drop((app, log));
     match Arc::try_unwrap(ros) {
-        Ok(ros) => ros.node.shutdown().await,
+        Ok(ros) => ros.shutdown().await,
         Err(_) => tokio::time::sleep(Duration::from_millis(100)).await,
     }
     Ok(())

@@ -75,6 +75,28 @@ impl Ros {
         Ok((ros, inputs))
     }
 
+    /// Removes the endpoints, then the node (in that order, so DDS lets go of each entity).
+    pub async fn shutdown(self) {
+        let Self {
+            node,
+            task_out,
+            operator_out,
+            stop_out,
+            plan_client,
+            execute_client,
+            log,
+        } = self;
+        drop((
+            task_out,
+            operator_out,
+            stop_out,
+            plan_client,
+            execute_client,
+            log,
+        ));
+        node.shutdown().await;
+    }
+
     /// Publishes a task on `/fhrc/task`.
     pub fn publish_task(&self, task: ForcefulTask) -> Result<(), String> {
         self.task_out
