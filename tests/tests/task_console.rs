@@ -3,9 +3,10 @@
 //! Regrasp through the whole execution on sim_baxter; and with only task_intake running, the page
 //! says the planner and the bridge are down. Screenshots are kept in
 //! `target/test-artifacts/task_console/<scenario>/`.
+use std::io::{Read, Write};
 use std::path::PathBuf;
 use std::process::Command;
-use std::time::Duration;
+use std::time::{Duration, Instant};
 
 use fhrc_system_tests::{NodeProcess, fresh_domain, require_isolation, workspace_root};
 
@@ -127,5 +128,89 @@ fn the_page_says_when_the_planner_and_the_bridge_are_down() {
     let (console, url) = start_console(domain, &expert.path().join("models.yaml"));
     run_browser("down", &url);
     console.stop(Duration::from_secs(5));
+    intake.stop(Duration::from_secs(5));
+}
+
+/// One HTTP/1.1 request to the console on loopback; the status and the JSON body.
+fn http(url: &str, method: &str, path: &str, body: &str) -> (u16, serde_json::Value) {
+    let address = url.trim_start_matches("http://").trim_end_matches('/');
+    let mut stream = std::net::TcpStream::connect(address).unwrap();
+    stream
+        .set_read_timeout(Some(Duration::from_secs(30)))
+        .unwrap();
+    let request = format!(
+        "{method} {path} HTTP/1.1\r\nHost: {address}\r\nContent-Type: application/json\r\n\
+         Content-Length: {}\r\nConnection: close\r\n\r\n{body}",
+        body.len()
+    );
+    stream.write_all(request.as_bytes()).unwrap();
+    let mut reply = String::new();
+    stream.read_to_string(&mut reply).unwrap();
+    let status = reply
+        .split(' ')
+        .nth(1)
+        .and_then(|s| s.parse().ok())
+        .unwrap_or(0);
+    let json = reply
+        .split_once("\r\n\r\n")
+        .and_then(|(_, b)| serde_json::from_str(b).ok())
+        .unwrap_or(serde_json::Value::Null);
+    (status, json)
+}
+
+#[test]
+fn a_planner_that_stops_while_planning_is_reported_and_the_console_carries_on() {
+    require_isolation();
+    let domain = fresh_domain();
+    let state = state_dir();
+    let env = [("FHRC_STATE_DIR", state.as_str())];
+    let intake = NodeProcess::spawn("task_intake", &[], domain, &env);
+    let stability = NodeProcess::spawn("stability_service", &[], domain, &[]);
+    let planner = NodeProcess::spawn("operation_graph_planner", &[], domain, &[]);
+    for node in [&intake, &stability, &planner] {
+        node.wait_for_line("ready", Duration::from_secs(30));
+    }
+    let expert = tempfile::tempdir().unwrap();
+    let (console, url) = start_console(domain, &expert.path().join("models.yaml"));
+    // The largest drawing the console takes, planned in the air over many candidates: seconds.
+    let sketch =
+        r#"{"shapes": [{"kind": "circle", "centre": [0, 0], "radius": 0.12, "count": 200}]}"#;
+    let (status, reply) = http(&url, "POST", "/api/task", sketch);
+    assert_eq!(status, 200, "{reply}");
+    let deadline = Instant::now() + Duration::from_secs(30);
+    while !http(&url, "GET", "/api/state", "").1["services"]["planner"]
+        .as_bool()
+        .unwrap_or(false)
+    {
+        assert!(
+            Instant::now() < deadline,
+            "the console never saw the planner"
+        );
+        std::thread::sleep(Duration::from_millis(200));
+    }
+    let options = r#"{"contacts": "environment", "environment": "flat_table", "samples": 3000, "motions": false}"#;
+    let (status, reply) = http(&url, "POST", "/api/plan", options);
+    assert_eq!(status, 200, "{reply}");
+    std::thread::sleep(Duration::from_millis(500));
+    planner.kill(); // as a crash would (a computing planner answers SIGTERM only when done)
+    // The console notices once DDS drops the planner: its participant lease (50 s in RustDDS).
+    let deadline = Instant::now() + Duration::from_secs(90);
+    let planning = loop {
+        let planning = http(&url, "GET", "/api/state", "").1["planning"].clone();
+        if !planning["running"].as_bool().unwrap_or(true) {
+            break planning;
+        }
+        assert!(
+            Instant::now() < deadline,
+            "the page still says planning: {planning}"
+        );
+        std::thread::sleep(Duration::from_millis(500));
+    };
+    let error = planning["error"].as_str().unwrap_or_default();
+    assert!(error.contains("stopped while planning"), "{planning}");
+    let (status, reply) = http(&url, "POST", "/api/plan", "{}");
+    assert_eq!(status, 200, "the console takes a new plan request: {reply}");
+    console.stop(Duration::from_secs(5));
+    stability.stop(Duration::from_secs(5));
     intake.stop(Duration::from_secs(5));
 }

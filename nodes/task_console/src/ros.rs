@@ -97,8 +97,22 @@ impl Ros {
         node.shutdown().await;
     }
 
-    /// Publishes a task on `/fhrc/task`.
-    pub fn publish_task(&self, task: ForcefulTask) -> Result<(), String> {
+    /// Publishes a task on `/fhrc/task` once a subscriber (task_intake) has been discovered, so
+    /// that the task is not lost on a topic nobody reads yet (it is volatile).
+    pub async fn publish_task(
+        &self,
+        task: ForcefulTask,
+        discovery: Duration,
+    ) -> Result<(), String> {
+        let matched =
+            tokio::time::timeout(discovery, self.node.node.wait_for_subscription(names::TASK));
+        if matched.await.is_err() {
+            return Err(format!(
+                "nobody subscribes to {} within {discovery:?}: is task_intake running?",
+                names::TASK
+            ));
+        }
+        tokio::time::sleep(Duration::from_millis(300)).await;
         self.task_out
             .publish(task)
             .map_err(|e| format!("could not publish the task: {e:?}"))

@@ -297,8 +297,16 @@ async fn confirm_task(State(app): State<Arc<App>>, body: String) -> ApiResult {
     *app.plan.lock().unwrap_or_else(|e| e.into_inner()) = None;
     let message = task_to_msg(&confirmed.task, Default::default());
     *app.confirmed.lock().unwrap_or_else(|e| e.into_inner()) = Some(confirmed);
-    ros.publish_task(message)
-        .map_err(|e| ApiError::new(StatusCode::INTERNAL_SERVER_ERROR, e))?;
+    let discovery = Duration::from_secs_f64(app.settings.discovery_timeout);
+    if let Err(e) = ros.publish_task(message, discovery).await {
+        app.console.update(|s| {
+            if let Some(t) = s.task.as_mut().filter(|t| t.id == id) {
+                t.status = "rejected".into();
+                t.message = e.clone();
+            }
+        });
+        return Err(ApiError::new(StatusCode::SERVICE_UNAVAILABLE, e));
+    }
     verdict(&app, &id).await
 }
 
@@ -442,7 +450,13 @@ async fn start_plan(State(app): State<Arc<App>>, body: String) -> ApiResult {
 async fn run_plan(app: Arc<App>, ros: Arc<Ros>, request: PlanTaskRequest) {
     let discovery = Duration::from_secs_f64(app.settings.discovery_timeout);
     let timeout = Duration::from_secs_f64(app.settings.plan_timeout);
-    let reply = ros.plan(request, discovery, timeout).await;
+    let planner_up = |s: &crate::state::Services| s.planner;
+    let reply = tokio::select! {
+        reply = ros.plan(request, discovery, timeout) => reply,
+        gone = vanished(&app.console, planner_up) => Err(format!(
+            "operation_graph_planner stopped while planning ({gone}): start it again and plan again"
+        )),
+    };
     let outcome = match reply {
         Ok(r) if r.error_code == 0 => Ok((plan_view(&app, &r.plan), r.plan, r.message)),
         Ok(r) => Err(format!("{} (error code {})", r.message, r.error_code)),
@@ -519,6 +533,30 @@ fn executable(plan: &ManipulationPlan) -> bool {
     starts && all_planned
 }
 
+/// Resolves once a node that was running while we waited has been gone for [`GONE_FOR`]; its
+/// value says for how long. Pending for ever while the node runs, and when it never appeared (the
+/// call's own discovery timeout reports that).
+async fn vanished(console: &Console, running: impl Fn(&crate::state::Services) -> bool) -> String {
+    let mut seen = false;
+    let mut gone_since: Option<tokio::time::Instant> = None;
+    let mut ticker = tokio::time::interval(Duration::from_millis(250));
+    loop {
+        ticker.tick().await;
+        if console.read(|s| running(&s.services)) {
+            seen = true;
+            gone_since = None;
+            continue;
+        }
+        let since = *gone_since.get_or_insert_with(tokio::time::Instant::now);
+        if seen && since.elapsed() >= GONE_FOR {
+            return format!("not discovered for {:.0} s", GONE_FOR.as_secs_f64());
+        }
+    }
+}
+
+/// How long a node must be gone before a call to it is given up.
+const GONE_FOR: Duration = Duration::from_secs(3);
+
 /// The page's execution options.
 #[derive(Debug, Default, Deserialize)]
 #[serde(default, deny_unknown_fields)]
@@ -571,9 +609,14 @@ async fn start_execution(State(app): State<Arc<App>>, body: String) -> ApiResult
 async fn run_execution(app: Arc<App>, ros: Arc<Ros>, plan: ManipulationPlan, speed: f64) {
     let discovery = Duration::from_secs_f64(app.settings.discovery_timeout);
     let timeout = Duration::from_secs_f64(app.settings.execute_timeout);
-    let outcome = ros
-        .execute(plan, speed, &app.console, discovery, timeout)
-        .await;
+    let bridge_up = |s: &crate::state::Services| s.bridge;
+    let outcome = tokio::select! {
+        outcome = ros.execute(plan, speed, &app.console, discovery, timeout) => outcome,
+        gone = vanished(&app.console, bridge_up) => Err(format!(
+            "baxter_bridge stopped during the execution ({gone}): the robot holds where it is \
+             (its command timeout); start the bridge again"
+        )),
+    };
     let (failed, message) = match outcome {
         Ok((0, m)) => (false, m),
         Ok((code, m)) => (true, format!("{m} (error code {code})")),
