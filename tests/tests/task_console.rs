@@ -192,9 +192,10 @@ fn a_planner_that_stops_while_planning_is_reported_and_the_console_carries_on() 
     let (status, reply) = http(&url, "POST", "/api/plan", options);
     assert_eq!(status, 200, "{reply}");
     std::thread::sleep(Duration::from_millis(500));
-    planner.kill(); // as a crash would (a computing planner answers SIGTERM only when done)
-    // The console notices once DDS drops the planner: its participant lease (50 s in RustDDS).
-    let deadline = Instant::now() + Duration::from_secs(90);
+    // SIGTERM stops the planner mid-computation; DDS then drops it at once (a crash instead is
+    // noticed when its participant lease runs out, 50 s in RustDDS).
+    planner.stop(Duration::from_secs(5));
+    let deadline = Instant::now() + Duration::from_secs(30);
     let planning = loop {
         let planning = http(&url, "GET", "/api/state", "").1["planning"].clone();
         if !planning["running"].as_bool().unwrap_or(true) {

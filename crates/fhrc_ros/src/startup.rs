@@ -250,13 +250,20 @@ pub async fn shutdown_signal() {
     }
 }
 
-/// A node's exit code: success, or the start-up error printed as `<node>: <error>` and failure.
-pub fn exit_code(node: &str, result: Result<(), StartError>) -> std::process::ExitCode {
-    match result {
-        Ok(()) => std::process::ExitCode::SUCCESS,
+/// Ends a node's process: exit code 0, or the start-up error printed as `<node>: <error>` and 1.
+///
+/// The process exits at once, without waiting for the runtime's blocking threads: a computation
+/// that SIGTERM interrupted (a plan being made) must not keep a stopped node alive. Call it when
+/// the node has shut its ROS side down.
+pub fn exit_code(node: &str, result: Result<(), StartError>) -> ! {
+    let code = match result {
+        Ok(()) => 0,
         Err(error) => {
             eprintln!("{node}: {error}");
-            std::process::ExitCode::FAILURE
+            1
         }
-    }
+    };
+    use std::io::Write as _;
+    let _ = std::io::stdout().flush();
+    std::process::exit(code)
 }

@@ -114,7 +114,14 @@ async fn serve(node: &Node, endpoints: &Endpoints, planning: &Arc<Planning>, log
             request = endpoints.plan.async_receive_request() => match request {
                 Ok((id, request)) => {
                     let started = Instant::now();
-                    let response = PlanRun::new(node, endpoints, planning, log).answer(&request, &mut tasks).await;
+                    let answer = PlanRun::new(node, endpoints, planning, log).answer(&request, &mut tasks);
+                    let response = tokio::select! {
+                        () = &mut shutdown => {
+                            log.info(&format!("stopped while planning {:?}", request.task_id));
+                            return;
+                        }
+                        response = answer => response,
+                    };
                     log.info(&format!("plan {:?}: {} ({:.2} s)", request.task_id, response.message, started.elapsed().as_secs_f64()));
                     if let Err(e) = endpoints.plan.async_send_response(id, response).await {
                         log.warn(&format!("could not answer a plan request: {e:?}"));
@@ -226,11 +233,14 @@ impl<'a> PlanRun<'a> {
             ),
         );
         let mut table = self.stability(&input, &candidates).await?;
+        self.planning.require_cover(&input, &table, None)?;
         if request.plan_motions && input.mode == ContactMode::Grasps {
-            let (held, set) = (table.clone(), Arc::clone(&candidates));
-            table = self
-                .blocking(&input, move |p, i| p.holding_under_gravity(i, &held, &set))
+            let (all, set) = (table.clone(), Arc::clone(&candidates));
+            let held = self
+                .blocking(&input, move |p, i| p.holding_under_gravity(i, &all, &set))
                 .await?;
+            self.planning.require_cover(&input, &table, Some(&held))?;
+            table = held;
         }
         self.layer("stability");
         let mut all = candidates.to_vec();
