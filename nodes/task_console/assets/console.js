@@ -313,7 +313,7 @@ async function confirmTask() {
     setMessage("task-message", reply.body.error, true);
     renderShapes();
   }
-  $("confirm").disabled = false;
+  $("confirm").disabled = page.preview.issues.length > 0 || page.preview.operations.length === 0;
 }
 
 // ---------- planning ----------
@@ -340,7 +340,7 @@ function renderPlanning(state) {
   let note = "";
   if (!state.services.planner) note = "The planner (operation_graph_planner) is not running: planning is unavailable until it starts.";
   else if (!accepted) note = "Confirm a task to plan it.";
-  else if ($("motions").checked && !state.services.regrasp_planner) note = "The regrasp planner is not running: motions between in-air grasps cannot be planned.";
+  else if ($("motions").checked && $("contacts").value === "grasps" && !state.services.regrasp_planner) note = "The regrasp planner is not running: motions between in-air grasps cannot be planned.";
   else if ($("comfort").checked && !state.services.comfort_optimiser) note = "The comfort optimiser is not running.";
   $("plan-note").textContent = note;
   $("plan-progress").firstElementChild.style.width = `${Math.round((p.running || state.plan ? p.fraction : 0) * 100)}%`;
@@ -534,7 +534,7 @@ function wire() {
   $("clear").addEventListener("click", () => { page.shapes = []; page.pending = []; changed(); });
   $("confirm").addEventListener("click", confirmTask);
   $("plan-button").addEventListener("click", plan);
-  ["motions", "comfort"].forEach((id) => $(id).addEventListener("change", () => page.state && renderPlanning(page.state)));
+  ["motions", "comfort", "contacts"].forEach((id) => $(id).addEventListener("change", () => page.state && renderPlanning(page.state)));
   $("execute").addEventListener("click", execute);
   $("regrasp").addEventListener("click", () => operator("regrasp"));
   $("abort").addEventListener("click", () => operator("abort"));
