@@ -3,7 +3,7 @@ use std::time::Duration;
 
 use fhrc_msgs::msg::{ForcefulTask, TaskStatus};
 use fhrc_ros::startup::{MappingSetting, ros_name};
-use fhrc_ros::topics::{advertise, subscribe, subscribe_with};
+use fhrc_ros::topics::{self, advertise, subscribe, subscribe_with};
 use fhrc_ros::{NodeArgs, RosNode, names, qos};
 use ros2_client::{Message, Publisher, Subscription};
 
@@ -35,8 +35,8 @@ impl TaskClient {
         let statuses = subscribe::<TaskStatus>(&mut ros.node, names::TASK_STATUS).unwrap();
         let publisher = advertise::<ForcefulTask>(&mut ros.node, names::TASK).unwrap();
         tokio::time::timeout(Duration::from_secs(30), async {
-            publisher.wait_for_subscription(&ros.node).await;
-            statuses.wait_for_publisher(&ros.node).await;
+            topics::wait_for_subscription(&ros.node, &publisher).await;
+            topics::wait_for_publisher(&ros.node, &statuses).await;
         })
         .await
         .expect("task_intake did not match within 30 s");
@@ -109,7 +109,7 @@ pub async fn publish_garbage(domain: u16) {
     let publisher = ros.node.create_publisher::<Garbage>(&topic, None).unwrap();
     let _ = tokio::time::timeout(
         Duration::from_secs(10),
-        publisher.wait_for_subscription(&ros.node),
+        topics::wait_for_subscription(&ros.node, &publisher),
     )
     .await;
     tokio::time::sleep(Duration::from_millis(300)).await;
@@ -189,7 +189,7 @@ impl TestNode {
         let node = &self.ros.as_ref().expect("node").node;
         tokio::time::timeout(
             Duration::from_secs(15),
-            publisher.wait_for_subscription(node),
+            topics::wait_for_subscription(node, publisher),
         )
         .await
         .expect("no subscriber matched within 15 s");

@@ -6,7 +6,7 @@ use std::time::{Duration, Instant};
 use byteorder::LittleEndian;
 use fhrc_bag::BagReader;
 use fhrc_msgs::msg::{OperatorCommand, TaskStatus};
-use fhrc_ros::topics::{advertise, subscribe};
+use fhrc_ros::topics::{advertise, subscribe, wait_for_subscription};
 use fhrc_ros::{RosNode, names};
 use fhrc_system_tests::ros::{TaskClient, node_args};
 use fhrc_system_tests::{NodeProcess, fresh_domain, require_isolation, run_to_end, workspace_root};
@@ -147,7 +147,7 @@ async fn recorded_commands_are_read_back_by_our_reader_and_by_rosbags() {
     let publisher = advertise::<OperatorCommand>(&mut ros.node, names::OPERATOR).unwrap();
     tokio::time::timeout(
         Duration::from_secs(30),
-        publisher.wait_for_subscription(&ros.node),
+        wait_for_subscription(&ros.node, &publisher),
     )
     .await
     .expect("the recorder subscribes within 30 s");

@@ -31,8 +31,9 @@ static ONE_CELL_AT_A_TIME: tokio::sync::Mutex<()> = tokio::sync::Mutex::const_ne
 const SCENARIO_TIMEOUT: Duration = Duration::from_secs(240);
 
 /// Runs `scenario` in a fresh cell, and once more in another fresh cell if the first fails or
-/// hangs. RustDDS discovery has been seen, rarely and under load, not to match a service client
-/// within a minute (see the session notes); a second failure fails the test with its message.
+/// hangs (a whole cell on a 2-core machine); a second failure fails the test with its message.
+/// The clients that once never matched within a minute were ros2-client's waits missing the
+/// match, not discovery: `fhrc_ros::topics::until_matched`.
 async fn with_one_retry<F, Fut>(name: &str, scenario: F)
 where
     F: Fn() -> Fut,
@@ -172,7 +173,6 @@ fn distance(a: &[f64; 14], b: &[f64; 14]) -> f64 {
 }
 
 #[tokio::test(flavor = "multi_thread", worker_threads = 2)]
-#[ignore = "flaky since the last changes of this session: the test node's /fhrc/plan client sometimes never matches the planner started by fhrc launch (NotAvailable after 60 s), or the run hangs; under investigation, run it with --ignored"]
 async fn a_published_task_is_planned_executed_on_sim_baxter_prompted_in_order_and_recorded() {
     require_isolation();
     let _cell = ONE_CELL_AT_A_TIME.lock().await;
@@ -279,19 +279,23 @@ async fn published_task_scenario() {
             }
         }
     };
-    let execution = execute_client::execute(
-        test.node(),
-        &client,
-        goal,
-        Duration::from_secs(60),
-        Duration::from_secs(120),
-        |_| {},
-    );
+    // A failed execution fails the test at once: the operator would wait for prompts forever.
+    let execution = async {
+        execute_client::execute(
+            test.node(),
+            &client,
+            goal,
+            Duration::from_secs(60),
+            Duration::from_secs(120),
+            |_| {},
+        )
+        .await
+        .expect("an execution result")
+    };
     let (result, prompted) = tokio::select! {
         pair = async { tokio::join!(execution, operator) } => pair,
         () = watcher => unreachable!("the watcher never ends"),
     };
-    let result = result.expect("an execution result");
     let elapsed = started.elapsed();
     assert_eq!(
         result.error_code,

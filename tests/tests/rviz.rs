@@ -16,7 +16,7 @@ use fhrc_msgs::trajectory_msgs::{JointTrajectory, JointTrajectoryPoint};
 use fhrc_msgs::visualization_msgs::{Marker, MarkerArray};
 use fhrc_ros::convert::{pose_from_msg, task_to_msg};
 use fhrc_ros::service::{CallOptions, call, create_client};
-use fhrc_ros::topics::subscribe_with;
+use fhrc_ros::topics::{subscribe_with, wait_for_publisher};
 use fhrc_ros::{execute_client, names, qos};
 use fhrc_system_tests::ros::{TestNode, next_matching};
 use fhrc_system_tests::{NodeProcess, fresh_domain, require_isolation, workspace_root};
@@ -152,7 +152,7 @@ async fn a_chapter_6_plan_is_drawn_with_force_pyramids_and_its_step_frames_are_l
     let markers = test.subscription::<MarkerArray>(names::MARKERS);
     tokio::time::timeout(
         Duration::from_secs(15),
-        markers.wait_for_publisher(test.node()),
+        wait_for_publisher(test.node(), &markers),
     )
     .await
     .expect("the planner's /fhrc/markers did not match");

@@ -450,7 +450,7 @@ async fn wait_for_subscribers(
     }
     let all = async {
         for publisher in publishers.values() {
-            publisher.wait_for_subscription(&ros.node).await;
+            crate::topics::wait_for_subscription(&ros.node, publisher).await;
         }
     };
     match tokio::time::timeout(limit, all).await {

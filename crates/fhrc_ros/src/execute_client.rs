@@ -60,8 +60,8 @@ pub async fn execute(
     mut on_feedback: impl FnMut(&ExecutePlanFeedback),
 ) -> Result<ExecutePlanResult, ExecuteError> {
     let matched = async {
-        client.goal_client().wait_for_service(node).await;
-        client.result_client().wait_for_service(node).await;
+        crate::service::wait_for_service(node, client.goal_client()).await;
+        crate::service::wait_for_service(node, client.result_client()).await;
     };
     tokio::time::timeout(discovery_timeout, matched)
         .await

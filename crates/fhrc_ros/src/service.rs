@@ -130,6 +130,16 @@ pub enum CallError {
     NoReply { attempts: u32, timeout: Duration },
 }
 
+/// Waits until `client` has matched a server: its request reader and its reply writer (see
+/// [`crate::topics::until_matched`]: ros2-client's own wait can miss the match).
+pub async fn wait_for_service<Req, Resp>(node: &Node, client: &Client<Req, Resp>)
+where
+    Req: Message + 'static,
+    Resp: Message + 'static,
+{
+    crate::topics::until_matched(|| client.wait_for_service(node)).await;
+}
+
 /// Waits for the service, then sends `request` and waits for its reply, retrying on timeout.
 pub async fn call<Req, Resp>(
     node: &Node,
@@ -141,7 +151,7 @@ where
     Req: Message + Clone + 'static,
     Resp: Message + 'static,
 {
-    tokio::time::timeout(options.discovery_timeout, client.wait_for_service(node))
+    tokio::time::timeout(options.discovery_timeout, wait_for_service(node, client))
         .await
         .map_err(|_| CallError::NotAvailable(options.discovery_timeout))?;
     tokio::time::sleep(options.grace).await;

@@ -6,7 +6,7 @@ use std::time::Duration;
 use fhrc_msgs::msg::{ForcefulTask, TaskStatus};
 use fhrc_msgs::srv::{GetTaskRequest, GetTaskResponse};
 use fhrc_ros::service::{CallOptions, call, create_client};
-use fhrc_ros::topics::{advertise, subscribe};
+use fhrc_ros::topics::{advertise, subscribe, wait_for_publisher, wait_for_subscription};
 use fhrc_ros::{NodeArgs, RosNode, names};
 
 use crate::task_file;
@@ -95,8 +95,8 @@ async fn publish_and_wait(
         advertise::<ForcefulTask>(&mut ros.node, names::TASK).map_err(|e| e.to_string())?;
     let id = task.id.clone();
     let outcome = tokio::time::timeout(wait, async {
-        publisher.wait_for_subscription(&ros.node).await;
-        statuses.wait_for_publisher(&ros.node).await;
+        wait_for_subscription(&ros.node, &publisher).await;
+        wait_for_publisher(&ros.node, &statuses).await;
         tokio::time::sleep(Duration::from_millis(200)).await;
         publisher
             .publish(task)

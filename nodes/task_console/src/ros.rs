@@ -104,8 +104,10 @@ impl Ros {
         task: ForcefulTask,
         discovery: Duration,
     ) -> Result<(), String> {
-        let matched =
-            tokio::time::timeout(discovery, self.node.node.wait_for_subscription(names::TASK));
+        let matched = tokio::time::timeout(
+            discovery,
+            fhrc_ros::topics::wait_for_subscription(&self.node.node, &self.task_out),
+        );
         if matched.await.is_err() {
             return Err(format!(
                 "nobody subscribes to {} within {discovery:?}: is task_intake running?",
