@@ -297,6 +297,10 @@ fn reap(nodes: &mut [Supervised], events: &mpsc::UnboundedSender<Event>) {
     }
 }
 
+/// What every node prints once it serves (`ready: serving /fhrc/plan`, ...). Not just "ready":
+/// ros2-client's debug lines say "Already have matched".
+const READY: &str = "ready: ";
+
 async fn on_event(
     file: &LaunchFile,
     nodes: &mut [Supervised],
@@ -307,7 +311,7 @@ async fn on_event(
     match event {
         Event::Line { node, line } => {
             println!("[{}] {line}", nodes[node].entry.name);
-            if !nodes[node].ready && line.contains("ready") {
+            if !nodes[node].ready && line.contains(READY) {
                 nodes[node].ready = true;
                 if nodes.iter().all(|n| n.ready) {
                     println!("[launch] all {} nodes ready", nodes.len());
