@@ -215,8 +215,10 @@ impl<'a> PlanRun<'a> {
             &format!("sampling {} candidate configurations", input.samples),
         );
         let obstacles = environment.clone();
-        let (candidates, cached) = self
-            .blocking(&input, move |p, i| p.cached_candidates(i, &obstacles))
+        let (mut candidates, cached) = self
+            .blocking(&input, move |p, i| {
+                p.cached_candidates(i, &obstacles, false)
+            })
             .await?;
         self.layer(if cached {
             "candidates (cached)"
@@ -233,6 +235,16 @@ impl<'a> PlanRun<'a> {
             ),
         );
         let mut table = self.stability(&input, &candidates).await?;
+        let mut moved = String::new();
+        if let Some(o) = table.first_uncovered()
+            && self.planning.has_fallback(&input)
+            && let Some((set, covered)) = self.fallback(&input, &environment).await?
+        {
+            (candidates, table) = (set, covered);
+            moved = format!(
+                "; the board is held at fallback_grasp_pose: no grasp at the configured task pose is stable against operation {o}"
+            );
+        }
         self.planning.require_cover(&input, &table, None)?;
         if request.plan_motions && input.mode == ContactMode::Grasps {
             let (all, set) = (table.clone(), Arc::clone(&candidates));
@@ -273,7 +285,7 @@ impl<'a> PlanRun<'a> {
             self.layer("operation_graph");
             planned
         };
-        let notes = notes(&planned);
+        let notes = format!("{moved}{}", notes(&planned));
         let sequence = planned.sequence;
         let (from_start, transitions) =
             planned.transitions.unwrap_or((start.is_some(), Vec::new()));
@@ -523,6 +535,24 @@ impl<'a> PlanRun<'a> {
                 )
             }),
         }
+    }
+
+    /// The grasps at the fallback task pose and their table, when they cover every operation
+    /// (`None` otherwise, also when too few grasps are found there).
+    async fn fallback(
+        &self,
+        input: &PlanInput,
+        environment: &Environment,
+    ) -> Result<Option<(Arc<Vec<Candidate>>, StableTable)>, Failure> {
+        let obstacles = environment.clone();
+        let sampled = self
+            .blocking(input, move |p, i| p.cached_candidates(i, &obstacles, true))
+            .await;
+        let Ok((set, _)) = sampled else {
+            return Ok(None);
+        };
+        let table = self.stability(input, &set).await?;
+        Ok(table.first_uncovered().is_none().then_some((set, table)))
     }
 
     async fn stability(

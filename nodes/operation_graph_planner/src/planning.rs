@@ -203,15 +203,24 @@ impl Planning {
         Ok(count)
     }
 
+    /// Whether `input` has a fallback task pose to try ([`Settings::fallback_grasp_pose`]):
+    /// grasps only, with board turns configured.
+    pub fn has_fallback(&self, input: &PlanInput) -> bool {
+        input.mode == ContactMode::Grasps
+            && !self.settings.fallback_grasp_pose.object_yaws.is_empty()
+    }
+
     /// The candidate configurations of `input` (blocking: IK and collision checks), from the
-    /// cache when the same set was sampled before; `true` when it was.
+    /// cache when the same set was sampled before; `true` when it was. `fallback`: grasps at
+    /// [`Settings::fallback_grasp_pose`] instead of the configured task pose.
     pub fn cached_candidates(
         &self,
         input: &PlanInput,
         environment: &Environment,
+        fallback: bool,
     ) -> Result<(Arc<Vec<Candidate>>, bool), Failure> {
         let key = format!(
-            "{:?}|{:?}|{:?}|{}|{}",
+            "{:?}|{:?}|{:?}|{}|{}|{fallback}",
             input.object, input.mode, input.environment, input.samples, input.seed
         );
         let lock = || {
@@ -222,7 +231,7 @@ impl Planning {
         if let Some((_, set)) = lock().iter().find(|(k, _)| *k == key) {
             return Ok((Arc::clone(set), true));
         }
-        let set = Arc::new(self.candidates(input, environment)?);
+        let set = Arc::new(self.candidates(input, environment, fallback)?);
         let mut cache = lock();
         if cache.len() == CACHED_CANDIDATE_SETS {
             cache.remove(0);
@@ -236,6 +245,7 @@ impl Planning {
         &self,
         input: &PlanInput,
         environment: &Environment,
+        fallback: bool,
     ) -> Result<Vec<Candidate>, Failure> {
         let mut rng = ChaCha8Rng::seed_from_u64(input.seed);
         let failure = |e: String| {
@@ -249,6 +259,11 @@ impl Planning {
                 let mut settings = self.settings.grasp_candidates.clone();
                 settings.count = input.samples;
                 settings.sampling.board = board_of(&input.object).map_err(bad)?;
+                if fallback {
+                    let pose = &self.settings.fallback_grasp_pose;
+                    settings.sampling.object_position = pose.object_position;
+                    settings.object_yaws.clone_from(&pose.object_yaws);
+                }
                 grasp_candidates(&self.model, &self.allowed, environment, &settings, &mut rng)
                     .map_err(|e| failure(e.to_string()))
             }
@@ -320,6 +335,18 @@ impl Planning {
         }
         StableTable::new(table.candidates, table.operations, stable)
             .map_err(|e| (Response::ERROR_INTERNAL, e.to_string()))
+    }
+
+    /// The error for a table with an operation no candidate is stable against, with why for
+    /// grasp-only candidates: `held` is the table after [`Self::holding_under_gravity`], when
+    /// that filter ran. `Ok` when every operation is covered.
+    pub fn require_cover(
+        &self,
+        input: &PlanInput,
+        table: &StableTable,
+        held: Option<&StableTable>,
+    ) -> Result<(), Failure> {
+        uncovered_failure(input, table, held).map_or(Ok(()), Err)
     }
 
     /// The motion planning scene of `input`'s object in `environment`, kept while they stay the
@@ -492,6 +519,47 @@ fn board_of(object: &ObjectDescription) -> Result<fhrc_core::task::patterns::Boa
         .map_err(|e| format!("grasp candidates need a box board: {e}"))
 }
 
+/// [`Planning::require_cover`] without the planner: the first operation `table` (or, when the
+/// gravity filter ran, `held`) leaves uncovered, as ERROR_NO_STABLE_CONFIGURATION with its cause.
+pub fn uncovered_failure(
+    input: &PlanInput,
+    table: &StableTable,
+    held: Option<&StableTable>,
+) -> Option<Failure> {
+    let code = Response::ERROR_NO_STABLE_CONFIGURATION;
+    if let Some(o) = table.first_uncovered() {
+        let why = match input.mode {
+            ContactMode::Grasps => {
+                ": with grasps only, the board stays at its task pose and two grippers on opposite \
+                 edges resist a cut only along the line between them (Eq. 4.2, the thesis' grip \
+                 limits); add board turns or another task pose (grasp_candidates.object_yaws, \
+                 grasp_candidates.sampling.object_position, fallback_grasp_pose), try more \
+                 samples (sample_count), or plan with environment contacts"
+            }
+            ContactMode::Environment => {
+                ": try more samples (sample_count), another environment or contact mode"
+            }
+        };
+        return Some((
+            code,
+            format!("no candidate configuration is stable against operation {o}{why}"),
+        ));
+    }
+    let o = held?.first_uncovered()?;
+    let stable = (0..table.candidates)
+        .filter(|&c| table.is_stable(c, o))
+        .count();
+    Some((
+        code,
+        format!(
+            "no candidate stable against operation {o} holds the board under gravity alone with \
+             both grippers ({stable} hold it only with the operation's force): a regrasp starts \
+             and ends with the operation's force off (thesis 5.2.3); plan without motions, with \
+             more samples (sample_count) or a lighter board"
+        ),
+    ))
+}
+
 /// The reply of a planner error.
 pub fn graph_error(error: &GraphError) -> Failure {
     let code = match error {
@@ -511,4 +579,60 @@ pub fn graph_error(error: &GraphError) -> Failure {
         _ => "",
     };
     (code, format!("{error}{hint}"))
+}
+
+#[cfg(test)]
+mod tests {
+    use super::*;
+
+    fn input(mode: ContactMode) -> PlanInput {
+        PlanInput {
+            task_id: "t".into(),
+            object: fhrc_core::task::patterns::Board::default().object(),
+            operations: Vec::new(),
+            start: None,
+            planner: PlannerKind::MinChanges,
+            mode,
+            environment: None,
+            samples: 2,
+            seed: 0,
+        }
+    }
+
+    /// Two candidates x two operations, row-major.
+    fn table(stable: [bool; 4]) -> StableTable {
+        StableTable::new(2, 2, stable.to_vec()).unwrap()
+    }
+
+    #[test]
+    fn a_covered_table_passes_with_and_without_the_gravity_filter() {
+        let all = table([true, false, false, true]);
+        assert!(uncovered_failure(&input(ContactMode::Grasps), &all, None).is_none());
+        assert!(uncovered_failure(&input(ContactMode::Grasps), &all, Some(&all)).is_none());
+    }
+
+    #[test]
+    fn an_uncovered_grasp_operation_names_the_task_pose_as_the_cause() {
+        let (code, message) = uncovered_failure(
+            &input(ContactMode::Grasps),
+            &table([true, false, true, false]),
+            None,
+        )
+        .unwrap();
+        assert_eq!(code, Response::ERROR_NO_STABLE_CONFIGURATION);
+        assert!(message.contains("operation 1"), "{message}");
+        assert!(message.contains("object_yaws"), "{message}");
+    }
+
+    #[test]
+    fn an_operation_only_the_gravity_filter_uncovers_is_reported_as_such() {
+        let all = table([true, true, false, true]);
+        let held = table([true, false, false, false]);
+        let (code, message) =
+            uncovered_failure(&input(ContactMode::Grasps), &all, Some(&held)).unwrap();
+        assert_eq!(code, Response::ERROR_NO_STABLE_CONFIGURATION);
+        assert!(message.contains("operation 1"), "{message}");
+        assert!(message.contains("under gravity"), "{message}");
+        assert!(message.contains("(2 hold it"), "{message}");
+    }
 }

@@ -17,6 +17,9 @@ pub struct Settings {
     pub operations_file: PathBuf,
     /// Chapter-5 grasp candidates (the board's task pose, grasp mode, IK, default count).
     pub grasp_candidates: GraspCandidateSettings,
+    /// Chapter 5: the board's task pose tried when the grasps at `grasp_candidates`' pose leave
+    /// an operation uncovered (see [`FallbackGraspPose`]).
+    pub fallback_grasp_pose: FallbackGraspPose,
     /// Chapter-6 contact candidates (placements, presses, grasps, default count).
     pub contact_candidates: ContactCandidateSettings,
     /// The environment of chapter-6 requests that name none (a file in config/environments).
@@ -53,6 +56,7 @@ impl Default for Settings {
             limits: TaskLimits::default(),
             operations_file: PathBuf::new(),
             grasp_candidates: GraspCandidateSettings::default(),
+            fallback_grasp_pose: FallbackGraspPose::default(),
             contact_candidates: ContactCandidateSettings::default(),
             default_environment: "flat_table".into(),
             max_samples: 5000,
@@ -66,6 +70,34 @@ impl Default for Settings {
             reply_period: 0.1,
             max_reply_period: 0.4,
             max_reply_bytes: fhrc_ros::service::MAX_REPLY_BYTES,
+        }
+    }
+}
+
+/// Where the board is held in the air when its configured task pose cannot resist every
+/// operation (off by default: `object_yaws` empty). At the default task pose (short edges on
+/// Baxter's left and right) two grippers resist a 45 N cut only along the line between them, so
+/// most of a circular cut has no stable grasp (thesis grip limits, Eq. 4.2). At (0.7, 0, 0) m
+/// turned by +-45 and +-135 deg about `base` z (`object_yaws: [0.785, -0.785, 2.356, -2.356]`)
+/// Baxter holds the board by two adjacent edges and every cut direction has stable grasps; a
+/// light board's regrasps there validate only when the reply keeps a point every 0.1 s (raise
+/// `max_reply_bytes`): the follower's interpolation between 0.4 s points can take the carried
+/// board into the torso.
+#[derive(Debug, Clone, PartialEq, Deserialize)]
+#[serde(deny_unknown_fields, default)]
+pub struct FallbackGraspPose {
+    /// The board centre in `base`, m (default (0.7, 0, 0)).
+    pub object_position: [f64; 3],
+    /// The board's turns about `base` z, rad; each candidate draws one (default none: no
+    /// fallback).
+    pub object_yaws: Vec<f64>,
+}
+
+impl Default for FallbackGraspPose {
+    fn default() -> Self {
+        Self {
+            object_position: [0.7, 0.0, 0.0],
+            object_yaws: Vec::new(),
         }
     }
 }
