@@ -419,9 +419,12 @@ impl<'a> PlanRun<'a> {
             Duration::from_secs_f64(self.planning.settings.discovery_timeout.clamp(0.0, 60.0));
         if request.plan_motions
             && input.mode == ContactMode::Grasps
-            && tokio::time::timeout(wait, self.endpoints.regrasp.wait_for_service(self.node))
-                .await
-                .is_err()
+            && tokio::time::timeout(
+                wait,
+                service::wait_for_service(self.node, &self.endpoints.regrasp),
+            )
+            .await
+            .is_err()
         {
             return Err((
                 Response::ERROR_SERVICE_UNAVAILABLE,
@@ -432,9 +435,12 @@ impl<'a> PlanRun<'a> {
             ));
         }
         if request.optimise_comfort
-            && tokio::time::timeout(wait, self.endpoints.comfort.wait_for_service(self.node))
-                .await
-                .is_err()
+            && tokio::time::timeout(
+                wait,
+                service::wait_for_service(self.node, &self.endpoints.comfort),
+            )
+            .await
+            .is_err()
         {
             return Err((
                 Response::ERROR_SERVICE_UNAVAILABLE,
