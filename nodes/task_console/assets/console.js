@@ -558,6 +558,7 @@ async function start() {
     option.textContent = name.replace(/_/g, " ");
     environments.appendChild(option);
   });
+  if (page.defaults.environments.includes("flat_table")) environments.value = "flat_table";
   renderModels(page.defaults.models);
   wire();
   changed();
