@@ -76,7 +76,7 @@ pub use rrt_connect::{JointBounds, RrtPath, RrtSettings, rrt_connect};
 pub use sample_intersection::{IntersectionSettings, sample_intersection, sample_object_pose};
 pub use shortcut::{ShortcutSettings, shortcut, simplify};
 pub use smooth_timing::time_parameterise_smooth;
-pub use thinning::{thin_indices, thin_trajectory};
+pub use thinning::{MAX_FOLLOW_DEVIATION, hermite, thin_indices, thin_trajectory};
 pub use time_parameterisation::{
     DEFAULT_ACCELERATION_LIMIT, JointTrajectory, TimingSettings, TrajectoryPoint, time_parameterise,
 };
