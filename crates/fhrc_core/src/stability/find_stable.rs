@@ -160,44 +160,16 @@ pub fn find_stable_configs_guided<E>(
     prior: Option<&[bool]>,
     mut check: impl FnMut(usize) -> Result<bool, E>,
 ) -> Result<FoundStable, E> {
-    let count = graph.len();
-    let mut found = FoundStable {
-        stable: vec![false; count],
-        checked: vec![false; count],
-        ..FoundStable::default()
-    };
-    let mut remaining = Remaining::new(count);
-    let mut counts = Counts::new(graph);
-    let mut stable_solved = 0;
-    while !remaining.items.is_empty() {
-        let rate = (stable_solved as f64 + 1.0) / (found.solved as f64 + 2.0);
-        let q = best_pick(&remaining, &counts, prior, rate);
-        take(&mut remaining, &mut counts, graph, q);
-        found.solved += 1;
-        found.checked[q] = true;
-        if check(q)? {
-            stable_solved += 1;
-            found.stable[q] = true;
-            for &p in graph.predecessors(q) {
-                if take(&mut remaining, &mut counts, graph, p) {
-                    found.stable[p] = true;
-                    found.activated += 1;
-                }
-            }
-        } else {
-            for &s in graph.successors(q) {
-                found.blocked += usize::from(take(&mut remaining, &mut counts, graph, s));
-            }
-        }
-    }
-    Ok(found)
+    find_stable_configs_guided_batch(graph, prior, 1, |picks| {
+        picks.iter().map(|&q| check(q)).collect()
+    })
 }
 
 /// [`find_stable_configs_guided`] solving up to `width` configurations per step with one call of
 /// `check_many` (e.g. in parallel): the step's first pick is the guided one, each further pick the
 /// best remaining configuration that no earlier pick of the step contains or is contained by (so no
-/// pick's verdict could have been inferred from another's). With `width` 1 the picks are exactly
-/// those of [`find_stable_configs_guided`].
+/// pick's verdict could have been inferred from another's). [`find_stable_configs_guided`] is this
+/// search with `width` 1.
 ///
 /// Exactness: as for [`find_stable_configs_guided`], every verdict is solved or inferred by
 /// Property 1 or 2 from a solved one, so with a `check_many` monotone under containment the result
@@ -227,7 +199,7 @@ pub fn find_stable_configs_guided_batch<E>(
         let rate = (stable_solved as f64 + 1.0) / (found.solved as f64 + 2.0);
         picks.clear();
         while picks.len() < width {
-            let q = best_pick_excluding(&remaining, &counts, prior, rate, &excluded);
+            let q = best_pick(&remaining, &counts, prior, rate, &excluded);
             if q == usize::MAX {
                 break;
             }
@@ -282,8 +254,9 @@ fn take(
     removed
 }
 
-/// [`best_pick`] among the remaining configurations not `excluded` (`usize::MAX` if none).
-fn best_pick_excluding(
+/// The remaining configuration, not `excluded`, of the largest expected number of decided others
+/// (lowest index on ties; `usize::MAX` if none).
+fn best_pick(
     remaining: &Remaining,
     counts: &Counts,
     prior: Option<&[bool]>,
@@ -300,27 +273,6 @@ fn best_pick_excluding(
     };
     let mut best = (f64::NEG_INFINITY, usize::MAX);
     for &i in remaining.items.iter().filter(|&&i| !excluded[i]) {
-        let s = score(i);
-        if s > best.0 || (s == best.0 && i < best.1) {
-            best = (s, i);
-        }
-    }
-    best.1
-}
-
-/// The remaining configuration of the largest expected number of decided others (lowest index on
-/// ties).
-fn best_pick(remaining: &Remaining, counts: &Counts, prior: Option<&[bool]>, rate: f64) -> usize {
-    let score = |i: usize| {
-        let p = match prior {
-            Some(prior) if prior[i] => PRIOR_CONFIDENCE,
-            Some(_) => 1.0 - PRIOR_CONFIDENCE,
-            None => rate,
-        };
-        p * counts.predecessors[i] as f64 + (1.0 - p) * counts.successors[i] as f64
-    };
-    let mut best = (f64::NEG_INFINITY, usize::MAX);
-    for &i in &remaining.items {
         let s = score(i);
         if s > best.0 || (s == best.0 && i < best.1) {
             best = (s, i);
