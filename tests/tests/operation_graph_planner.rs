@@ -506,17 +506,37 @@ fn assert_executable_motions(plan: &ManipulationPlan, scene: &ContactTransitionS
 async fn plan_contact_motions(pattern: &str, environment: &str, samples: u32) -> (Response, f64) {
     let suite = Suite::start();
     let core_task = task(pattern, 0, "contact-motions");
-    let modelled = model_task(&core_task, &OperationLibrary::thesis()).unwrap();
-    let planner = Planner::connect(suite.domain);
     let request = Request {
-        use_inline_task: true,
-        task: task_to_msg(&core_task, Default::default()),
         contact_mode: Request::CONTACTS_ENVIRONMENT,
         environment: environment.into(),
         sample_count: samples,
         seed: 2,
-        plan_motions: true,
         ..Default::default()
+    };
+    let (reply, elapsed) =
+        plan_checked_motions(&suite, &core_task, request, environment, pattern).await;
+    assert!(fhrc_ros::service::cdr_size(&reply) <= fhrc_ros::service::MAX_REPLY_BYTES);
+    suite.stop();
+    (reply, elapsed)
+}
+
+/// Plans `task` inline with motions (the rest of the request as given), and checks the plan:
+/// every operation covered in order from the start transition, every configuration stable for its
+/// operations, every motion executable in `environment`'s scene. The reply and its time, s.
+async fn plan_checked_motions(
+    suite: &Suite,
+    task: &fhrc_core::task::ForcefulTask,
+    request: Request,
+    environment: &str,
+    what: &str,
+) -> (Response, f64) {
+    let modelled = model_task(task, &OperationLibrary::thesis()).unwrap();
+    let planner = Planner::connect(suite.domain);
+    let request = Request {
+        use_inline_task: true,
+        task: task_to_msg(task, Default::default()),
+        plan_motions: true,
+        ..request
     };
     let started = std::time::Instant::now();
     let reply = planner.plan(request).await;
@@ -529,20 +549,18 @@ async fn plan_contact_motions(pattern: &str, environment: &str, samples: u32) ->
         suite.output()
     );
     assert_covers_in_order_with_start(&reply.plan, modelled.operations.len());
-    assert_stable(&reply.plan, &core_task.object, &modelled.operations);
-    let scene = motion_scene(&core_task.object, environment);
+    assert_stable(&reply.plan, &task.object, &modelled.operations);
+    let scene = motion_scene(&task.object, environment);
     let durations = assert_executable_motions(&reply.plan, &scene);
-    let bytes = fhrc_ros::service::cdr_size(&reply);
     eprintln!(
-        "{pattern} with motions: {elapsed:.2} s, {} transitions, durations {durations:.1?} s, reply {bytes} bytes, layers {:?} {:.2?}; {}",
+        "{what} with motions: {elapsed:.2} s, {} transitions, durations {durations:.1?} s, reply {} bytes, layers {:?} {:.2?}; {}",
         reply.plan.transitions.len(),
+        fhrc_ros::service::cdr_size(&reply),
         reply.plan.layer_names,
         reply.plan.layer_times,
         reply.message
     );
-    assert!(bytes <= fhrc_ros::service::MAX_REPLY_BYTES);
     planner.close().await;
-    suite.stop();
     (reply, elapsed)
 }
 
@@ -559,43 +577,18 @@ async fn a_grasps_only_plan_gets_its_regrasps_from_the_regrasp_planner() {
     // 0.5 kg board the regrasp planner finds no stable manifold intersection for most links.
     let mut core_task = task("drilling_grid", 0, "grid-motions");
     core_task.object.mass = 0.1;
-    let modelled = model_task(&core_task, &OperationLibrary::thesis()).unwrap();
-    let planner = Planner::connect(suite.domain);
     let request = Request {
-        use_inline_task: true,
-        task: task_to_msg(&core_task, Default::default()),
         sample_count: 1000,
         seed: 3,
-        plan_motions: true,
         ..Default::default()
     };
-    let started = std::time::Instant::now();
-    let reply = planner.plan(request).await;
-    let elapsed = started.elapsed().as_secs_f64();
-    assert_eq!(
-        reply.error_code,
-        Response::ERROR_NONE,
-        "{}\n{}",
-        reply.message,
-        suite.output()
-    );
-    assert_covers_in_order_with_start(&reply.plan, modelled.operations.len());
-    assert_stable(&reply.plan, &core_task.object, &modelled.operations);
-    let scene = motion_scene(&core_task.object, "");
-    let durations = assert_executable_motions(&reply.plan, &scene);
+    let (reply, _) = plan_checked_motions(&suite, &core_task, request, "", "drilling grid").await;
     assert!(reply.plan.regrasp_count > 0, "{}", reply.message);
     assert!(
         reply.plan.transitions[1..]
             .iter()
             .all(|t| !t.gripper_events.is_empty())
     );
-    eprintln!(
-        "drilling grid with motions: {elapsed:.2} s, {} transitions, durations {durations:.1?} s, reply {} bytes; {}",
-        reply.plan.transitions.len(),
-        fhrc_ros::service::cdr_size(&reply),
-        reply.message
-    );
-    planner.close().await;
     suite.stop();
 }
 
