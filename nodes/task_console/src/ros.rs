@@ -23,13 +23,18 @@ use crate::state::{Console, ExecutionState, Services};
 pub struct Ros {
     /// The node (its Context is needed for discovery queries).
     pub node: RosNode,
-    task_out: Publisher<ForcefulTask>,
-    operator_out: Publisher<OperatorCommand>,
-    stop_out: Publisher<Bool>,
-    plan_client: Client<PlanTaskRequest, PlanTaskResponse>,
-    execute_client: ExecuteClient,
+    outputs: Outputs,
     /// Logs to stdout and `/rosout`.
     pub log: NodeLog,
+}
+
+/// What the console sends.
+struct Outputs {
+    task: Publisher<ForcefulTask>,
+    operator: Publisher<OperatorCommand>,
+    stop: Publisher<Bool>,
+    plan: Client<PlanTaskRequest, PlanTaskResponse>,
+    execute: ExecuteClient,
 }
 
 impl std::fmt::Debug for Ros {
@@ -57,43 +62,22 @@ impl Ros {
             prompt: subscribe_with(n, names::OPERATOR_PROMPT, qos::latched())?,
             robot: subscribe(n, "/robot/state")?,
         };
-        let task_out = advertise(n, names::TASK)?;
-        let operator_out = advertise(n, names::OPERATOR)?;
-        let stop_out = advertise(n, names::STOP)?;
-        let plan_client = create_client(n, mapping, names::PLAN)?;
-        let execute_client = execute_client::create(n, mapping)?;
-        let log = node.logger();
-        let ros = Self {
-            node,
-            task_out,
-            operator_out,
-            stop_out,
-            plan_client,
-            execute_client,
-            log,
+        let outputs = Outputs {
+            task: advertise(n, names::TASK)?,
+            operator: advertise(n, names::OPERATOR)?,
+            stop: advertise(n, names::STOP)?,
+            plan: create_client(n, mapping, names::PLAN)?,
+            execute: execute_client::create(n, mapping)?,
         };
+        let log = node.logger();
+        let ros = Self { node, outputs, log };
         Ok((ros, inputs))
     }
 
     /// Removes the endpoints, then the node (in that order, so DDS lets go of each entity).
     pub async fn shutdown(self) {
-        let Self {
-            node,
-            task_out,
-            operator_out,
-            stop_out,
-            plan_client,
-            execute_client,
-            log,
-        } = self;
-        drop((
-            task_out,
-            operator_out,
-            stop_out,
-            plan_client,
-            execute_client,
-            log,
-        ));
+        let Self { node, outputs, log } = self;
+        drop((outputs, log));
         node.shutdown().await;
     }
 
@@ -106,7 +90,7 @@ impl Ros {
     ) -> Result<(), String> {
         let matched = tokio::time::timeout(
             discovery,
-            fhrc_ros::topics::wait_for_subscription(&self.node.node, &self.task_out),
+            fhrc_ros::topics::wait_for_subscription(&self.node.node, &self.outputs.task),
         );
         if matched.await.is_err() {
             return Err(format!(
@@ -115,7 +99,8 @@ impl Ros {
             ));
         }
         tokio::time::sleep(Duration::from_millis(300)).await;
-        self.task_out
+        self.outputs
+            .task
             .publish(task)
             .map_err(|e| format!("could not publish the task: {e:?}"))
     }
@@ -127,14 +112,16 @@ impl Ros {
             task_id: task_id.to_owned(),
             command,
         };
-        self.operator_out
+        self.outputs
+            .operator
             .publish(message)
             .map_err(|e| format!("could not publish the command: {e:?}"))
     }
 
     /// Publishes `true` on `/fhrc/stop`: the bridge holds the robot at once.
     pub fn publish_stop(&self) -> Result<(), String> {
-        self.stop_out
+        self.outputs
+            .stop
             .publish(Bool { data: true })
             .map_err(|e| format!("could not publish the stop: {e:?}"))
     }
@@ -152,7 +139,7 @@ impl Ros {
             attempts: 1,
             ..CallOptions::default()
         };
-        call(&self.node.node, &self.plan_client, request, options)
+        call(&self.node.node, &self.outputs.plan, request, options)
             .await
             .map_err(|e| format!("{}: {e}: is operation_graph_planner running?", names::PLAN))
     }
@@ -175,7 +162,7 @@ impl Ros {
             |f: &ExecutePlanFeedback| console.update(|s| feedback(&mut s.execution, f));
         execute_client::execute(
             &self.node.node,
-            &self.execute_client,
+            &self.outputs.execute,
             goal,
             discovery,
             timeout,
