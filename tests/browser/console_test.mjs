@@ -102,7 +102,8 @@ async function refusesBadInput(page) {
   await clickBoard(page, 0.1, 0.1);
   await clickBoard(page, 0.1, 0.1);
   await waitText(page, '#shapes li[data-shape="1"] .issue', /mm long/);
-  check(true, "a zero-length cut is refused next to it");
+  const zeroLength = await shapeIssue(page, 1);
+  check(/0\.0 mm long/.test(zeroLength), `a zero-length cut is refused next to it: ${zeroLength}`);
   await shot(page, "bad-input");
   await page.locator('#shapes li[data-shape="1"] .delete').click();
   await page.locator('#shapes li[data-shape="0"] .delete').click();
@@ -141,7 +142,8 @@ async function drawsCircularCut(page) {
 async function confirms(page) {
   await page.locator("#confirm").click();
   await waitText(page, "#task-message", /accepted/);
-  check(true, `task confirmed: ${await text(page, "#task-message")}`);
+  const confirmed = await text(page, "#task-message");
+  check(/^task \S+ accepted/.test(confirmed), `task confirmed: ${confirmed}`);
 }
 
 async function plans(page) {
@@ -201,7 +203,7 @@ async function perform(browser) {
   for (const name of ["task_intake", "planner", "regrasp_planner", "bridge"]) {
     await serviceRunning(page, name, true);
   }
-  check(true, "the page sees the suite running");
+  console.log("ok: the page sees the suite running");
   await shot(page, "opened");
   await refusesBadInput(page);
   await drawsCircularCut(page);

@@ -335,7 +335,7 @@ impl Sketch {
                 "{n} cutting operations are more than the {} allowed",
                 self.max_operations
             )),
-            n => Ok(n.max(1)),
+            n => Ok(n),
         }
     }
 }
