@@ -104,8 +104,8 @@ pub struct ContactPoint {
 #[derive(Debug, Clone, PartialEq, Serialize, Deserialize)]
 #[serde(deny_unknown_fields)]
 pub struct ContactRegion {
-    /// Name of the environment surface (containment compares regions on the same surface only,
-    /// thesis §6.3.2).
+    /// Name of the environment surface. Containment compares the points' positions, normals and
+    /// friction coefficients, which is what the thesis' same-surface rule (§6.3.2) guards.
     pub surface: String,
     /// The discretised contact points.
     pub points: Vec<ContactPoint>,

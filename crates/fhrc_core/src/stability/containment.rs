@@ -1,15 +1,29 @@
 //! The containment relation between contact configurations (thesis §6.3.2, Definition 2, with the
-//! same-object-pose condition of ARCHITECTURE §4) and the containment graph (Fig. 6.4(c)).
+//! gravity condition behind ARCHITECTURE §4's same-pose rule) and the containment graph
+//! (Fig. 6.4(c)).
 //!
-//! `q_a ⊆ q_b` iff the object pose is the same, every environment contact point of `a` is one of `b`
-//! on the same surface, and every robot contact of `a` (press or grasp) is one of `b`. Then every
-//! wrench `a` can resist, `b` can resist too (`b` has every contact force of `a` available, and the
-//! same weight in the object frame), which is what Algorithm 4 relies on.
+//! `q_a ⊆ q_b` iff gravity points the same way in the object frame, every environment contact point
+//! of `a` is one of `b` (the same position, normal and friction coefficient), and every robot contact
+//! of `a` (press or grasp) is one of `b`, all compared in the object frame as the thesis compares
+//! contact regions "on the object surface". Then every wrench `a` can resist, `b` can resist too:
+//! Eq. 4.3 sees the object's pose only through the weight's direction in the object frame (its
+//! contacts, grasps and operation wrenches are all in that frame), and an environment contact only
+//! through its position, normal and friction, so `b` has every contact force of `a` available
+//! against the same external wrench, which is what Algorithm 4 relies on.
 //!
-//! "The same" is decided on a grid: two contacts (or poses) are the same when their numbers fall in
-//! the same cell of pitch [`ContainmentTolerance`] (positions in m; unit normals, friction
-//! coefficients and unit quaternions, sign-fixed to `w >= 0`, dimensionless). Near a cell boundary two
-//! nearly equal contacts may count as different: that only loses pruning, never correctness.
+//! Two refinements of the thesis' wording, both exact: (1) two placements of a board lying flat, at
+//! different places on a table or turned about the vertical, are compared by their contacts (a
+//! tilted board never with a flat one); requiring the whole pose to be equal, as ARCHITECTURE §4
+//! words it, is sufficient too but links only profiles of one placement. (2) The thesis compares
+//! environment contacts "only for the same surface ... as the friction coefficients may be
+//! different"; the friction coefficient is part of each contact compared here, so contacts of equal
+//! friction on two surfaces (a board on the table or on the T-shape's bar) are compared as well.
+//!
+//! "The same" is decided on a grid: two contacts (or gravity directions) are the same when their
+//! numbers fall in the same cell of pitch [`ContainmentTolerance`] (positions in m; unit normals,
+//! friction coefficients, grasp quaternions sign-fixed to `w >= 0` and gravity directions,
+//! dimensionless). Near a cell boundary two nearly equal contacts may count as different: that only
+//! loses pruning, never correctness.
 
 use std::collections::HashMap;
 
@@ -24,7 +38,7 @@ use super::configuration::{ContactConfiguration, ContactPoint, Side};
 pub struct ContainmentTolerance {
     /// Positions and translations, m (default 1e-6).
     pub position: f64,
-    /// Normals, friction coefficients and quaternion components (default 1e-6).
+    /// Normals, friction coefficients, quaternion components and gravity directions (default 1e-6).
     pub direction: f64,
 }
 
@@ -37,10 +51,10 @@ impl Default for ContainmentTolerance {
     }
 }
 
-/// A contact reduced to grid cells; environment contacts carry their surface.
+/// A contact reduced to grid cells: position, normal and friction of a point, or a grasp's pose.
 #[derive(Debug, Clone, PartialEq, Eq, Hash)]
 enum ContactKey {
-    Environment(String, [i64; 7]),
+    Environment([i64; 7]),
     Press([i64; 7]),
     Grasp(Side, [i64; 7]),
 }
@@ -78,12 +92,26 @@ fn pose_key(pose: &Isometry3<f64>, tol: &ContainmentTolerance) -> [i64; 7] {
     ]
 }
 
+/// The direction of gravity (`base` -z) in the object frame, on the grid: the only part of the
+/// object's pose that Eq. 4.3 depends on.
+fn gravity_key(pose: &Isometry3<f64>, tol: &ContainmentTolerance) -> [i64; 3] {
+    let down = pose
+        .rotation
+        .inverse_transform_vector(&-Vector3::z())
+        .normalize();
+    [
+        cell(down.x, tol.direction),
+        cell(down.y, tol.direction),
+        cell(down.z, tol.direction),
+    ]
+}
+
 fn contact_keys(config: &ContactConfiguration, tol: &ContainmentTolerance) -> Vec<ContactKey> {
     let environment = config.environment.iter().flat_map(|region| {
         region
             .points
             .iter()
-            .map(|p| ContactKey::Environment(region.surface.clone(), point_key(p, tol)))
+            .map(|p| ContactKey::Environment(point_key(p, tol)))
     });
     let presses = config
         .presses
@@ -96,8 +124,9 @@ fn contact_keys(config: &ContactConfiguration, tol: &ContainmentTolerance) -> Ve
     environment.chain(presses).chain(grasps).collect()
 }
 
-/// Definition 2: whether `b` contains `a` (`a ⊆ b`): the same object pose, and every contact of `a`
-/// is a contact of `b` (environment contacts on the same surface). Expects validated configurations.
+/// Definition 2: whether `b` contains `a` (`a ⊆ b`): gravity the same way in the object frame, and
+/// every contact of `a` is a contact of `b` in the object frame (environment contacts of the same
+/// position, normal and friction). Expects validated configurations.
 ///
 /// # Complexity
 /// O((|a| + |b|) log) with hashing.
@@ -106,7 +135,7 @@ pub fn contains(
     b: &ContactConfiguration,
     tol: &ContainmentTolerance,
 ) -> bool {
-    if pose_key(&a.object_pose, tol) != pose_key(&b.object_pose, tol) {
+    if gravity_key(&a.object_pose, tol) != gravity_key(&b.object_pose, tol) {
         return false;
     }
     let of_b: std::collections::HashSet<ContactKey> = contact_keys(b, tol).into_iter().collect();
@@ -126,22 +155,23 @@ pub struct ContainmentGraph {
 }
 
 impl ContainmentGraph {
-    /// Builds the graph: contacts are interned to ids, configurations grouped by object pose, and each
-    /// pair in a group compared as sorted id lists. Expects validated configurations.
+    /// Builds the graph: contacts are interned to ids, configurations grouped by the direction of
+    /// gravity in the object frame, and each pair in a group compared as sorted id lists. Expects
+    /// validated configurations.
     ///
     /// # Complexity
-    /// O(n c) to intern `n` configurations of `c` contacts, then O(c) per pair within a pose group:
-    /// O(n^2 c) in the worst case (one pose).
+    /// O(n c) to intern `n` configurations of `c` contacts, then O(c) per pair within a gravity
+    /// group: O(n^2 c) in the worst case (one group, e.g. a board always lying flat).
     pub fn build(configs: &[ContactConfiguration], tol: &ContainmentTolerance) -> Self {
         let mut ids: HashMap<ContactKey, u32> = HashMap::new();
         let sets: Vec<Vec<u32>> = configs
             .iter()
             .map(|c| interned(contact_keys(c, tol), &mut ids))
             .collect();
-        let mut groups: HashMap<[i64; 7], Vec<usize>> = HashMap::new();
+        let mut groups: HashMap<[i64; 3], Vec<usize>> = HashMap::new();
         for (i, c) in configs.iter().enumerate() {
             groups
-                .entry(pose_key(&c.object_pose, tol))
+                .entry(gravity_key(&c.object_pose, tol))
                 .or_default()
                 .push(i);
         }
@@ -251,13 +281,33 @@ mod tests {
     }
 
     #[test]
-    fn other_surface_or_pose_breaks_containment() {
+    fn other_friction_or_tilt_breaks_containment() {
         let tol = ContainmentTolerance::default();
         let small = config("table", &[0.0], Isometry3::identity());
-        let shelf = config("shelf", &[0.0, 0.1], Isometry3::identity());
-        let moved = config("table", &[0.0, 0.1], Isometry3::translation(0.0, 0.0, 0.1));
-        assert!(!contains(&small, &shelf, &tol));
-        assert!(!contains(&small, &moved, &tol));
+        let mut slippery = config("shelf", &[0.0, 0.1], Isometry3::identity());
+        slippery.environment[0].points[0].friction = 0.2;
+        let tilted = Isometry3::new(Vector3::zeros(), Vector3::new(0.3, 0.0, 0.0));
+        let tilted = config("table", &[0.0, 0.1], tilted);
+        assert!(!contains(&small, &slippery, &tol));
+        assert!(!contains(&small, &tilted, &tol));
+    }
+
+    #[test]
+    fn the_same_contacts_on_another_surface_contain() {
+        let tol = ContainmentTolerance::default();
+        let small = config("table", &[0.0], Isometry3::identity());
+        let shelf = config("shelf", &[0.0, 0.1], Isometry3::translation(0.1, 0.0, 0.3));
+        assert!(contains(&small, &shelf, &tol));
+    }
+
+    #[test]
+    fn moving_or_turning_about_the_vertical_keeps_containment() {
+        let tol = ContainmentTolerance::default();
+        let small = config("table", &[0.0], Isometry3::identity());
+        let elsewhere = Isometry3::new(Vector3::new(0.4, -0.2, 0.1), Vector3::z() * 1.2);
+        let large = config("table", &[0.0, 0.1], elsewhere);
+        assert!(contains(&small, &large, &tol));
+        assert!(!contains(&large, &small, &tol));
     }
 
     #[test]
