@@ -20,7 +20,7 @@ use super::config_changes::{
 use super::error::ExperimentError;
 use crate::graph::{ArmChains, ContactKeys, GraphError, LinkWeight, OperationGraph};
 use crate::robot::RobotModel;
-use crate::stability::{ContainmentGraph, FindStrategy};
+use crate::stability::{ContainmentGraph, FindStrategy, fewest_containment_solves};
 
 /// Table 6.2: `(Plan-N, Plan-Cont)` operation-graph build time, s, for task `number` and `|Qs|`.
 pub fn thesis_operation_graph_s(number: usize, size: usize) -> Option<(f64, f64)> {
@@ -109,6 +109,13 @@ pub struct Row {
     /// Entries Plan-Cont inferred stable by containment (activated), unstable (blocked), and stable
     /// between two operations the candidate holds (interpolated).
     pub inferred: [usize; 3],
+    /// Entries Plan-Cont decided itself, by solving or between two operations (not by containment),
+    /// summed over the operations: comparable with `fewest_solves`.
+    pub containment_solves: usize,
+    /// The fewest any pick order of Algorithm 4 could solve on this set, summed over the
+    /// operations ([`fewest_containment_solves`]; our inference across operations aside): what the
+    /// set's containment relation allows.
+    pub fewest_solves: usize,
     /// Whether both tables are the same (they must be).
     pub identical_tables: bool,
     /// Containment graph build alone (table 6.3), s.
@@ -174,6 +181,8 @@ pub fn run(settings: &Settings) -> Result<Vec<Row>, GraphError> {
                 naive_problems: 0,
                 containment_problems: 0,
                 inferred: [0, 0, 0],
+                containment_solves: 0,
+                fewest_solves: 0,
                 identical_tables: true,
                 containment_graph_s: 0.0,
                 containment_links: 0,
@@ -200,6 +209,8 @@ pub fn run(settings: &Settings) -> Result<Vec<Row>, GraphError> {
                 let graph = ContainmentGraph::build(&configs, &settings.sets.tolerance);
                 row.containment_graph_s += start.elapsed().as_secs_f64();
                 row.containment_links = graph.edge_count();
+                row.containment_solves = naive.stable.len() - row.inferred[0] - row.inferred[1];
+                row.fewest_solves = fewest_solves(&graph, &naive);
                 let start = Instant::now();
                 row.proposed_changes = shortest_changes(&cont, &candidates)?;
                 row.operation_graph_s += start.elapsed().as_secs_f64();
@@ -214,6 +225,18 @@ pub fn run(settings: &Settings) -> Result<Vec<Row>, GraphError> {
         }
     }
     Ok(rows)
+}
+
+/// [`fewest_containment_solves`] of every operation of `table`, summed.
+fn fewest_solves(graph: &ContainmentGraph, table: &crate::graph::StableTable) -> usize {
+    (0..table.operations)
+        .map(|o| {
+            let column: Vec<bool> = (0..table.candidates)
+                .map(|c| table.stable[c * table.operations + o])
+                .collect();
+            fewest_containment_solves(graph, &column)
+        })
+        .sum()
 }
 
 /// Keys, operation graph and Dijkstra: the plan's configuration changes (`None` when an operation
@@ -235,8 +258,8 @@ fn shortest_changes(
 /// The rows as markdown tables beside the thesis' (tables 6.2 and 6.3).
 pub fn format_table(rows: &[Row]) -> String {
     let mut table = String::from(
-        "| task | Qs | Plan-N table, s | Plan-Cont table, s | N / Cont | QPs N | QPs Cont | inferred stable / unstable / interpolated | same table | thesis Plan-N, s | thesis Plan-Cont, s | thesis N / Cont |\n\
-         |---:|---:|---:|---:|---:|---:|---:|---:|---|---:|---:|---:|\n",
+        "| task | Qs | Plan-N table, s | Plan-Cont table, s | N / Cont | QPs N | QPs Cont | inferred stable / unstable / interpolated | decided Cont (fewest by containment) | same table | thesis Plan-N, s | thesis Plan-Cont, s | thesis N / Cont |\n\
+         |---:|---:|---:|---:|---:|---:|---:|---:|---:|---|---:|---:|---:|\n",
     );
     for r in rows {
         let (tn, tc, tr) = r.thesis_operation_graph_s.map_or(
@@ -251,7 +274,7 @@ pub fn format_table(rows: &[Row]) -> String {
         );
         let _ = writeln!(
             table,
-            "| {} | {} | {:.3} | {:.3} | {:.1} | {} | {} | {} / {} / {} | {} | {tn} | {tc} | {tr} |",
+            "| {} | {} | {:.3} | {:.3} | {:.1} | {} | {} | {} / {} / {} | {} ({}) | {} | {tn} | {tc} | {tr} |",
             r.task,
             r.set_size,
             r.naive_table_s,
@@ -262,6 +285,8 @@ pub fn format_table(rows: &[Row]) -> String {
             r.inferred[0],
             r.inferred[1],
             r.inferred[2],
+            r.containment_solves,
+            r.fewest_solves,
             if r.identical_tables { "yes" } else { "NO" },
         );
     }
@@ -305,6 +330,8 @@ mod tests {
         for row in &rows {
             assert!(row.identical_tables, "{row:?}");
             assert!(row.containment_problems <= row.naive_problems, "{row:?}");
+            assert!(row.fewest_solves <= row.containment_solves, "{row:?}");
+            assert!(row.fewest_solves > 0, "{row:?}");
             assert!(row.naive_table_s > 0.0 && row.containment_graph_s >= 0.0);
         }
     }
@@ -321,6 +348,8 @@ mod tests {
             naive_problems: 10,
             containment_problems: 5,
             inferred: [1, 2, 3],
+            containment_solves: 7,
+            fewest_solves: 6,
             identical_tables: true,
             containment_graph_s: 0.01,
             containment_links: 3,
@@ -330,7 +359,7 @@ mod tests {
             thesis_containment_graph_s: thesis_containment_graph_s(2, 1172),
         };
         let table = format_table(&[row]);
-        for text in ["2087.8", "135.8", "15.4", "1.25"] {
+        for text in ["2087.8", "135.8", "15.4", "1.25", "7 (6)"] {
             assert!(table.contains(text), "{text} missing:\n{table}");
         }
     }

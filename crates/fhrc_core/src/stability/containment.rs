@@ -183,6 +183,11 @@ impl ContainmentGraph {
             graph.link_group(members, &sets);
         }
         graph
+            .predecessors
+            .iter_mut()
+            .for_each(|p| p.sort_unstable());
+        graph.successors.iter_mut().for_each(|s| s.sort_unstable());
+        graph
     }
 
     fn link_group(&mut self, members: &[usize], sets: &[Vec<u32>]) {
@@ -206,14 +211,20 @@ impl ContainmentGraph {
         self.predecessors.is_empty()
     }
 
-    /// The configurations that contain `i` (its predecessors).
+    /// The configurations that contain `i` (its predecessors), in ascending order.
     pub fn predecessors(&self, i: usize) -> &[usize] {
         &self.predecessors[i]
     }
 
-    /// The configurations that `i` contains (its successors).
+    /// The configurations that `i` contains (its successors), in ascending order.
     pub fn successors(&self, i: usize) -> &[usize] {
         &self.successors[i]
+    }
+
+    /// Whether `a` and `b` contain each other (the same contacts), `a != b`.
+    pub fn equal(&self, a: usize, b: usize) -> bool {
+        self.predecessors[a].binary_search(&b).is_ok()
+            && self.successors[a].binary_search(&b).is_ok()
     }
 
     /// Number of containment links.

@@ -109,6 +109,38 @@ pub fn find_stable_configs_containment<E>(
     Ok(found)
 }
 
+/// The fewest configurations any pick order of Algorithm 4 must solve for one operation whose
+/// verdicts are `stable` (by configuration): a stable configuration is shown stable only by solving
+/// it or one it contains, so every minimal stable one (containing no other stable configuration)
+/// must be solved, and likewise every maximal unstable one (contained in no other unstable
+/// configuration); configurations equal to each other count once. An oracle pick order reaches the
+/// bound, so it measures how much the containment relation of a set allows (thesis §6.3.2), apart
+/// from our inference across operations ([`interpolation_order`](super::interpolation_order)).
+///
+/// # Complexity
+/// O(links log degree).
+pub fn fewest_containment_solves(graph: &ContainmentGraph, stable: &[bool]) -> usize {
+    let first_of_its_equals = |c: usize| {
+        !graph
+            .predecessors(c)
+            .iter()
+            .any(|&e| e < c && graph.equal(c, e))
+    };
+    let decided_only_by_itself = |c: usize| {
+        let others = if stable[c] {
+            graph.successors(c)
+        } else {
+            graph.predecessors(c)
+        };
+        !others
+            .iter()
+            .any(|&o| stable[o] == stable[c] && !graph.equal(c, o))
+    };
+    (0..graph.len())
+        .filter(|&c| decided_only_by_itself(c) && first_of_its_equals(c))
+        .count()
+}
+
 /// Remaining-neighbour counts for the guided pick order.
 struct Counts {
     predecessors: Vec<usize>,
@@ -354,5 +386,57 @@ mod guided_tests {
                 }
             }
         }
+    }
+
+    #[test]
+    fn no_pick_order_solves_fewer_than_the_bound_and_the_truth_as_prior_reaches_it() {
+        let mut rng = ChaCha8Rng::seed_from_u64(9);
+        for _ in 0..50 {
+            let (configs, truth) = instance(&mut rng);
+            let graph = ContainmentGraph::build(&configs, &ContainmentTolerance::default());
+            let bound = fewest_containment_solves(&graph, &truth);
+            assert!(bound >= 1);
+            let check = |i: usize| Ok::<bool, ()>(truth[i]);
+            let blind = find_stable_configs_guided(&graph, None, check).unwrap();
+            assert!(blind.solved >= bound, "{} < {bound}", blind.solved);
+            let oracle = find_stable_configs_guided(&graph, Some(&truth), check).unwrap();
+            assert!(oracle.solved >= bound);
+            let mut random = ChaCha8Rng::seed_from_u64(1);
+            let thesis = find_stable_configs_containment(&graph, &mut random, check).unwrap();
+            assert!(thesis.solved >= bound);
+        }
+    }
+
+    #[test]
+    fn the_bound_counts_minimal_stable_and_maximal_unstable_configurations_once() {
+        let point = |x: f64| ContactPoint {
+            position: Point3::new(x, 0.0, 0.0),
+            normal: -Vector3::z(),
+            friction: 0.5,
+        };
+        let config = |xs: &[f64]| ContactConfiguration {
+            object_pose: Isometry3::identity(),
+            environment: vec![ContactRegion {
+                surface: "table".into(),
+                points: xs.iter().map(|x| point(*x)).collect(),
+            }],
+            presses: vec![],
+            grasps: vec![],
+        };
+        // {0} ⊆ {0, 1} = {0, 1} ⊆ {0, 1, 2}; {3} apart.
+        let configs = [
+            config(&[0.0]),
+            config(&[0.0, 0.1]),
+            config(&[0.0, 0.1]),
+            config(&[0.0, 0.1, 0.2]),
+            config(&[0.3]),
+        ];
+        let graph = ContainmentGraph::build(&configs, &ContainmentTolerance::default());
+        // Stable from {0, 1} up: the two equal minimal ones count once, the unstable {0} and {3}
+        // are each maximal among the unstable.
+        let stable = [false, true, true, true, false];
+        assert_eq!(fewest_containment_solves(&graph, &stable), 3);
+        assert_eq!(fewest_containment_solves(&graph, &[true; 5]), 2);
+        assert_eq!(fewest_containment_solves(&graph, &[false; 5]), 2);
     }
 }
