@@ -138,7 +138,8 @@ pub enum FindStrategy {
     /// Algorithm 3: solve every configuration.
     Naive,
     /// Algorithm 4 with the guided pick order ([`find_stable_configs_guided`](super::find_stable_configs_guided)),
-    /// each operation's prior being the previous operation's verdicts: infer verdicts through the
+    /// each operation's prior being the verdicts of the operation processed before whose primitive
+    /// wrenches are nearest ([`nearest_processed`]): infer verdicts through the
     /// containment graph built with this tolerance; operations are taken in
     /// [`interpolation_order`](super::interpolation_order), and a configuration stable against the
     /// two operations that bracket one is stable against it without solving. Deterministic (the RNG
@@ -186,7 +187,7 @@ pub fn check_contact_batch(
             brackets: vec![None; operations.len()],
         },
     };
-    let mut prior: Option<Vec<bool>> = None;
+    let mut columns: Vec<(usize, Vec<bool>)> = Vec::new();
     let mut matrix = StabilityMatrix::new(configs.len(), operations.len());
     let n_ops = operations.len();
     for &o in &order.order {
@@ -222,7 +223,7 @@ pub fn check_contact_batch(
             }
             Some(graph) if guided => find_stable_configs_guided_batch(
                 graph,
-                prior.as_deref(),
+                nearest_processed(&wrenches, o, &columns),
                 guided_width(),
                 &mut check_many,
             )?,
@@ -230,7 +231,7 @@ pub fn check_contact_batch(
                 find_stable_configs_containment(graph, rng, |c| Ok(check_many(&[c])?[0]))?
             }
         };
-        prior = Some(found.stable.clone());
+        columns.push((o, found.stable.clone()));
         for (c, stable) in found.stable.iter().enumerate() {
             matrix.stable[c * n_ops + o] = *stable;
         }
@@ -238,6 +239,29 @@ pub fn check_contact_batch(
         matrix.blocked += found.blocked;
     }
     Ok(matrix)
+}
+
+/// The verdicts of the processed operation (`columns`: operation and verdicts) whose primitive
+/// wrenches are nearest to operation `o`'s (the sum of their distances, primitive by primitive;
+/// operations with another number of primitives are not compared); `None` when there is none.
+fn nearest_processed<'a>(
+    wrenches: &[Cow<'_, [Vector6<f64>]>],
+    o: usize,
+    columns: &'a [(usize, Vec<bool>)],
+) -> Option<&'a [bool]> {
+    let distance = |p: usize| -> f64 {
+        wrenches[o]
+            .iter()
+            .zip(wrenches[p].iter())
+            .map(|(a, b)| (a - b).norm())
+            .sum()
+    };
+    columns
+        .iter()
+        .filter(|(p, _)| wrenches[*p].len() == wrenches[o].len())
+        .map(|(p, column)| (distance(*p), column))
+        .min_by(|a, b| a.0.total_cmp(&b.0))
+        .map(|(_, column)| column.as_slice())
 }
 
 /// Configurations solved per step of the guided order: 1 on one thread (exactly

@@ -167,17 +167,37 @@ impl Counts {
     }
 }
 
-/// The probability given to a configuration predicted stable (or `1 -` it, unstable) by the prior.
+/// The probability given to a configuration predicted stable (or `1 -` it, unstable) by the prior
+/// before any of its predictions has been tested.
 const PRIOR_CONFIDENCE: f64 = 0.9;
+
+/// The weight, in solved configurations, of [`PRIOR_CONFIDENCE`] against the prior's observed hit
+/// rate in the current search.
+const PRIOR_WEIGHT: f64 = 10.0;
+
+/// How often the prior has predicted the solved verdicts so far: its confidence is
+/// [`PRIOR_CONFIDENCE`] at first, then tends to its hit rate.
+#[derive(Debug, Clone, Copy, Default)]
+struct PriorRecord {
+    hits: usize,
+    tested: usize,
+}
+
+impl PriorRecord {
+    fn confidence(&self) -> f64 {
+        (self.hits as f64 + PRIOR_CONFIDENCE * PRIOR_WEIGHT) / (self.tested as f64 + PRIOR_WEIGHT)
+    }
+}
 
 /// Algorithm 4 with a guided pick order (our improvement of the thesis' uniformly random choice,
 /// §6.3.2): each step solves the remaining configuration that decides the most others in
 /// expectation, `p_i r_pred(i) + (1 - p_i) r_succ(i)`, where `r_pred` / `r_succ` count its remaining
 /// predecessors (decided stable if it is stable) and successors (decided unstable if it is not),
-/// and `p_i` is its chance of being stable: [`PRIOR_CONFIDENCE`] (or `1 -` it) when `prior`
-/// predicts it (e.g. its verdict for the previous operation of the task), else the stable fraction
-/// of the configurations solved so far (Laplace-smoothed). Ties go to the lowest index, so the
-/// result is deterministic.
+/// and `p_i` is its chance of being stable: the prior's confidence (or `1 -` it) when `prior`
+/// predicts it (e.g. its verdict for a similar operation of the task), else the stable fraction
+/// of the configurations solved so far (Laplace-smoothed). The prior's confidence starts at
+/// [`PRIOR_CONFIDENCE`] and tends to the fraction of solved verdicts it predicted, so a misleading
+/// prior is soon discounted. Ties go to the lowest index, so the result is deterministic.
 ///
 /// Exactness: the order only changes which configurations are solved, never how a verdict is
 /// inferred: a configuration is decided either by solving it, or as a predecessor of a solved
@@ -226,12 +246,18 @@ pub fn find_stable_configs_guided_batch<E>(
     let mut counts = Counts::new(graph);
     let mut excluded = vec![false; count];
     let mut stable_solved = 0;
+    let mut record = PriorRecord::default();
     let mut picks: Vec<usize> = Vec::with_capacity(width);
     while !remaining.items.is_empty() {
         let rate = (stable_solved as f64 + 1.0) / (found.solved as f64 + 2.0);
+        let belief = Belief {
+            prior,
+            confidence: record.confidence(),
+            rate,
+        };
         picks.clear();
         while picks.len() < width {
-            let q = best_pick(&remaining, &counts, prior, rate, &excluded);
+            let q = best_pick(&remaining, &counts, &belief, &excluded);
             if q == usize::MAX {
                 break;
             }
@@ -254,6 +280,10 @@ pub fn find_stable_configs_guided_batch<E>(
         for (&q, &stable) in picks.iter().zip(&verdicts) {
             found.solved += 1;
             found.checked[q] = true;
+            if let Some(prior) = prior {
+                record.tested += 1;
+                record.hits += usize::from(prior[q] == stable);
+            }
             if stable {
                 stable_solved += 1;
                 found.stable[q] = true;
@@ -286,21 +316,35 @@ fn take(
     removed
 }
 
+/// What the guided search believes of a configuration's verdict before solving it.
+struct Belief<'a> {
+    prior: Option<&'a [bool]>,
+    /// The chance that the prior is right.
+    confidence: f64,
+    /// The chance of being stable without a prior.
+    rate: f64,
+}
+
+impl Belief<'_> {
+    fn chance_stable(&self, i: usize) -> f64 {
+        match self.prior {
+            Some(prior) if prior[i] => self.confidence,
+            Some(_) => 1.0 - self.confidence,
+            None => self.rate,
+        }
+    }
+}
+
 /// The remaining configuration, not `excluded`, of the largest expected number of decided others
 /// (lowest index on ties; `usize::MAX` if none).
 fn best_pick(
     remaining: &Remaining,
     counts: &Counts,
-    prior: Option<&[bool]>,
-    rate: f64,
+    belief: &Belief<'_>,
     excluded: &[bool],
 ) -> usize {
     let score = |i: usize| {
-        let p = match prior {
-            Some(prior) if prior[i] => PRIOR_CONFIDENCE,
-            Some(_) => 1.0 - PRIOR_CONFIDENCE,
-            None => rate,
-        };
+        let p = belief.chance_stable(i);
         p * counts.predecessors[i] as f64 + (1.0 - p) * counts.successors[i] as f64
     };
     let mut best = (f64::NEG_INFINITY, usize::MAX);
