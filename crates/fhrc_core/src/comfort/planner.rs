@@ -136,7 +136,7 @@ pub struct ComfortSettings {
     pub iterations: usize,
     /// Candidates tried to find the starts (default 800).
     pub attempts: usize,
-    /// Object poses the random planner draws at most (default 20 000): most random poses are out
+    /// Object poses the random planner draws at most (default 50 000): most random poses are out
     /// of the other arm's reach or out of the person's.
     pub random_attempts: usize,
     /// Where random object poses are drawn, a box in `base` (m): Baxter's reach in front of it.
@@ -156,7 +156,7 @@ impl Default for ComfortSettings {
             starts: 5,
             iterations: 200,
             attempts: 800,
-            random_attempts: 20_000,
+            random_attempts: 50_000,
             region_min: [0.45, -0.45, -0.15],
             region_max: [0.95, 0.45, 0.45],
             max_tilt: std::f64::consts::FRAC_PI_4,
@@ -353,6 +353,43 @@ struct Search<'a> {
     load: ToolLoad,
     sides: Vec<(Side, Isometry3<f64>)>,
     evaluations: std::cell::Cell<usize>,
+    rejections: Rejections,
+}
+
+/// Why candidates were dropped, for the infeasibility message.
+#[derive(Debug, Default)]
+struct Rejections {
+    /// The person cannot reach the tool pose, or cannot apply the force there (`alpha > 1`).
+    person: std::cell::Cell<usize>,
+    /// An arm of the robot cannot reach its grasp.
+    robot_ik: std::cell::Cell<usize>,
+    /// The person comes closer than the clearance to the robot or the object.
+    clearance: std::cell::Cell<usize>,
+    /// The robot collides with itself or the object.
+    collision: std::cell::Cell<usize>,
+    /// The grasp is not stable under the operation.
+    unstable: std::cell::Cell<usize>,
+}
+
+impl Rejections {
+    fn count(cell: &std::cell::Cell<usize>) {
+        cell.set(cell.get() + 1);
+    }
+}
+
+impl std::fmt::Display for Rejections {
+    fn fmt(&self, f: &mut std::fmt::Formatter<'_>) -> std::fmt::Result {
+        write!(
+            f,
+            "dropped: {} person cannot reach or apply the force, {} robot cannot reach its grasps, \
+             {} too close, {} collide, {} unstable",
+            self.person.get(),
+            self.robot_ik.get(),
+            self.clearance.get(),
+            self.collision.get(),
+            self.unstable.get()
+        )
+    }
 }
 
 impl<'a> Search<'a> {
@@ -388,6 +425,7 @@ impl<'a> Search<'a> {
             },
             sides,
             evaluations: std::cell::Cell::new(0),
+            rejections: Rejections::default(),
         })
     }
 
@@ -425,10 +463,12 @@ impl<'a> Search<'a> {
         let hand = hand_wrench(&grip, &tool, &self.load);
         let muscular = muscular_comfort(&self.scene.human, &body, &posture.q, &hand)?;
         if !muscular.is_feasible() {
+            Rejections::count(&self.rejections.person);
             return Ok(None);
         }
         let object_pose = tool * self.query.operation.operation.pose.inverse();
         let Some(joints) = self.robot_joints(&object_pose, seeds, rng) else {
+            Rejections::count(&self.rejections.robot_ik);
             return Ok(None);
         };
         self.candidate(posture, object_pose, joints, muscular)
@@ -503,9 +543,18 @@ impl<'a> Search<'a> {
 
     /// The expensive constraints: clearances, collisions and the stability of the grasp.
     fn is_feasible(&self, candidate: &Candidate) -> Result<bool, ComfortError> {
-        Ok(self.keeps_clear(candidate)
-            && self.is_collision_free(candidate)?
-            && self.verdict(candidate)?.is_stable())
+        let r = &self.rejections;
+        let failed = if !self.keeps_clear(candidate) {
+            &r.clearance
+        } else if !self.is_collision_free(candidate)? {
+            &r.collision
+        } else if !self.verdict(candidate)?.is_stable() {
+            &r.unstable
+        } else {
+            return Ok(true);
+        };
+        Rejections::count(failed);
+        Ok(false)
     }
 
     fn keeps_clear(&self, candidate: &Candidate) -> bool {
@@ -613,16 +662,11 @@ impl<'a> Search<'a> {
     }
 
     /// Up to `settings.starts` feasible starts: the request's configuration with the person's best
-    /// posture there first; then, alternately, object poses drawn around it with the person's best
+    /// posture there first; then in turn object poses drawn around it with the person's best
     /// posture, and postures drawn around a relaxed working posture at the front of the standing
-    /// area with the object following the tool.
+    /// area with the object following the tool; without any start then, the random planner's draws.
     fn starts(&self, rng: &mut impl Rng) -> Result<Vec<Candidate>, ComfortError> {
-        let seeds = self
-            .query
-            .start
-            .as_ref()
-            .map(|(_, joints)| known_joints(joints))
-            .unwrap_or_default();
+        let seeds = self.start_seeds();
         let library = self.posture_library(rng)?;
         let wanted = 2 * self.settings.starts;
         let mut starts = Vec::new();
@@ -640,12 +684,31 @@ impl<'a> Search<'a> {
             };
             starts.extend(found);
         }
+        self.arm_first_fallback(&mut starts, &seeds, rng)?;
         if starts.is_empty() {
             return Err(self.infeasible());
         }
         starts.sort_by(|a, b| b.score.total_cmp(&a.score));
         starts.truncate(self.settings.starts);
         Ok(starts)
+    }
+
+    /// Without any start yet, up to `random_attempts` of the random planner's draws until one is
+    /// found, so that the optimisers answer wherever the random planner does (it draws the object
+    /// pose from the robot's reachable space, where a turned object may be held).
+    fn arm_first_fallback(
+        &self,
+        starts: &mut Vec<Candidate>,
+        seeds: &[(Side, [f64; ARM_DOF])],
+        rng: &mut impl Rng,
+    ) -> Result<(), ComfortError> {
+        for _ in 0..self.settings.random_attempts {
+            if !starts.is_empty() {
+                break;
+            }
+            starts.extend(self.arm_first(seeds, rng)?);
+        }
+        Ok(())
     }
 
     /// The arm postures of highest muscular comfort for this operation, best first, with the
@@ -824,17 +887,40 @@ impl<'a> Search<'a> {
     /// collides, and the person's best posture there (Eq. 7.3); drawn again while the person
     /// cannot apply the operation.
     fn random_plan(&self, rng: &mut impl Rng) -> Result<Candidate, ComfortError> {
-        let (side, grasp) = self.sides[0];
-        let arm = self.scene.arm(side);
+        let seeds = self.start_seeds();
         for _ in 0..self.settings.random_attempts {
-            let q = arm.ik.random_configuration(rng);
-            let gripper = arm.chain.pose(&q)?;
-            let pose = gripper * grasp.inverse();
-            if let Some(c) = self.best_response_at(&pose, &[(side, q)], rng)? {
+            if let Some(c) = self.arm_first(&seeds, rng)? {
                 return Ok(c);
             }
         }
         Err(self.infeasible())
+    }
+
+    /// One draw of the random planner: uniform joint angles of the first holding arm, the object
+    /// following its grasp, the other arm by inverse kinematics (seeded with the request's joints,
+    /// if any), and the person's best posture there (Eq. 7.3); `None` when any of it fails.
+    fn arm_first(
+        &self,
+        seeds: &[(Side, [f64; ARM_DOF])],
+        rng: &mut impl Rng,
+    ) -> Result<Option<Candidate>, ComfortError> {
+        let (side, grasp) = self.sides[0];
+        let arm = self.scene.arm(side);
+        let q = arm.ik.random_configuration(rng);
+        let pose = arm.chain.pose(&q)? * grasp.inverse();
+        let mut seeds: Vec<(Side, [f64; ARM_DOF])> =
+            seeds.iter().copied().filter(|(s, _)| *s != side).collect();
+        seeds.push((side, q));
+        self.best_response_at(&pose, &seeds, rng)
+    }
+
+    /// The request's known joints, as inverse kinematics seeds.
+    fn start_seeds(&self) -> Vec<(Side, [f64; ARM_DOF])> {
+        self.query
+            .start
+            .as_ref()
+            .map(|(_, joints)| known_joints(joints))
+            .unwrap_or_default()
     }
 
     /// At a fixed object pose: the robot's joints (first inverse kinematics solution), then the
@@ -846,17 +932,23 @@ impl<'a> Search<'a> {
         rng: &mut impl Rng,
     ) -> Result<Option<Candidate>, ComfortError> {
         let Some(joints) = self.robot_joints(object_pose, seeds, rng) else {
+            Rejections::count(&self.rejections.robot_ik);
             return Ok(None);
         };
         let tool = object_pose * self.query.operation.operation.pose;
         let mut best: Option<Candidate> = None;
-        for posture in self.postures_reaching(&tool, rng) {
+        let postures = self.postures_reaching(&tool, rng);
+        if postures.is_empty() {
+            Rejections::count(&self.rejections.person);
+        }
+        for posture in postures {
             self.evaluations.set(self.evaluations.get() + 1);
             let (grip, tool_pose) = self.tool_pose(&posture)?;
             let body = posture.body.isometry(self.floor());
             let hand = hand_wrench(&grip, &tool_pose, &self.load);
             let muscular = muscular_comfort(&self.scene.human, &body, &posture.q, &hand)?;
             if !muscular.is_feasible() {
+                Rejections::count(&self.rejections.person);
                 continue;
             }
             let c = self.candidate(posture, *object_pose, joints.clone(), muscular)?;
@@ -965,7 +1057,7 @@ impl<'a> Search<'a> {
         };
         ComfortError::Infeasible(format!(
             "no object pose within {} tries lets the robot hold the object stably while a person of \
-             {:.2} m standing in x {:.2}..{:.2}, y {:.2}..{:.2} applies operation {} ({})",
+             {:.2} m standing in x {:.2}..{:.2}, y {:.2}..{:.2} applies operation {} ({}); {}",
             tries,
             person.height,
             person.area_min.x,
@@ -974,6 +1066,7 @@ impl<'a> Search<'a> {
             person.area_max.y,
             self.query.operation.index,
             self.query.operation.operation.kind.name(),
+            self.rejections,
         ))
     }
 

@@ -2,15 +2,21 @@
 //! drilling operations", normalised by the random planner) and figure 7.5 (muscular comfort along
 //! the circle of cuts at the best and the worst posture).
 //!
-//! For every operation the robot keeps one bimanual grasp: the first of the chapter-5 grasp
-//! candidates of the board (§5.2.1) that is stable for that operation at the board's task pose;
-//! that configuration is also the comfort planners' first start. Typical use: [`run`] with
+//! The robot's configuration of Eq. 7.1 includes its grasps. For every operation the planners
+//! choose among a few bimanual grasps: the chapter-5 grasp candidates of the board (§5.2.1) stable
+//! for that operation at their sampling pose, each configuration also a first start. Two sets are
+//! sampled: the board lengthwise or crosswise in front of Baxter, held at two opposite edges, and
+//! the board turned by odd multiples of 45 degrees further out, held at two adjacent edges. The
+//! grip limits (13 N across a gripper's fingers' plane, 13 N pulling, 100 N pushing) let two
+//! opposite-edge grasps resist the 45 N cut only along the line between them, so seven of the
+//! sixteen cuts of the circle had no stable opposite-edge grasp; adjacent-edge grasps push along
+//! both of the board's in-plane axes. Typical use: [`run`] with
 //! [`Settings::default`], then [`format_table`]; [`comfort_curve`] and [`curve_svg`] for the figure.
 
 use std::fmt::Write as _;
 use std::time::Instant;
 
-use rand::SeedableRng;
+use rand::{RngExt, SeedableRng};
 use rand_chacha::ChaCha8Rng;
 use serde::{Deserialize, Serialize};
 
@@ -71,8 +77,12 @@ pub struct Settings {
     pub weights: ComfortWeights,
     /// The planners' search settings.
     pub search: ComfortSettings,
-    /// Grasp candidates to choose each operation's grasp from.
+    /// Grasp candidates to choose each operation's grasps from: opposite edges.
     pub candidates: GraspCandidateSettings,
+    /// More grasp candidates: the board turned diagonally further out, adjacent edges.
+    pub corner_candidates: GraspCandidateSettings,
+    /// Stable grasps per operation the planners choose from (default 2, at least 1).
+    pub grasp_options: usize,
 }
 
 /// The person of the experiment (serde form of [`Person`], right-handed).
@@ -116,8 +126,23 @@ impl Default for Settings {
                 ],
                 ..GraspCandidateSettings::default()
             },
+            corner_candidates: corner_candidates(),
+            grasp_options: 2,
         }
     }
+}
+
+/// The board turned by +-45 and +-135 degrees about `base` z, 0.72 m in front of Baxter, where
+/// both grippers reach two adjacent edges.
+fn corner_candidates() -> GraspCandidateSettings {
+    let quarter = std::f64::consts::FRAC_PI_4;
+    let mut settings = GraspCandidateSettings {
+        count: 200,
+        object_yaws: vec![quarter, -quarter, 3.0 * quarter, -3.0 * quarter],
+        ..GraspCandidateSettings::default()
+    };
+    settings.sampling.object_position = [0.72, 0.0, 0.15];
+    settings
 }
 
 /// One planner on one family.
@@ -243,31 +268,57 @@ impl Bench {
         .map_err(comfort_error)
     }
 
-    /// For each operation, the first grasp candidate stable for it at the board's task pose.
+    /// For each operation, the first grasp candidate stable for it at its sampling pose.
     pub fn grasps_for(
         &self,
         settings: &Settings,
         object: &ObjectDescription,
         operations: &[ModelledOperation],
     ) -> Result<Vec<Option<Candidate>>, ExperimentError> {
+        let options = self.grasp_options_for(settings, object, operations)?;
+        Ok(options.into_iter().map(|o| o.into_iter().next()).collect())
+    }
+
+    /// For each operation, up to `settings.grasp_options` grasp candidates stable for it: the
+    /// first of each sampling pose (board turn) in turn, then the next ones.
+    pub fn grasp_options_for(
+        &self,
+        settings: &Settings,
+        object: &ObjectDescription,
+        operations: &[ModelledOperation],
+    ) -> Result<Vec<Vec<Candidate>>, ExperimentError> {
         let mut rng = ChaCha8Rng::seed_from_u64(settings.seed);
-        let environment = CollisionFilter::empty_environment();
-        let candidates = grasp_candidates(
-            &self.model,
-            &self.allowed,
-            &environment,
-            &settings.candidates,
-            &mut rng,
-        )
-        .map_err(|e| ExperimentError::BadSetting {
-            field: "candidates".into(),
-            reason: e.to_string(),
-        })?;
+        let mut candidates = Vec::new();
+        for (set, sampling) in [&settings.corner_candidates, &settings.candidates]
+            .into_iter()
+            .enumerate()
+        {
+            let found = self.candidates(sampling, &mut rng)?;
+            candidates.extend(found.into_iter().map(|mut c| {
+                c.id = format!("s{set}-{}", c.id);
+                c
+            }));
+        }
         let chains = ArmChains::new(&self.model)?;
+        let wanted = settings.grasp_options.max(1);
         operations
             .iter()
-            .map(|op| first_stable(&chains, &candidates, object, op))
+            .map(|op| stable_options(&chains, &candidates, object, op, wanted))
             .collect()
+    }
+
+    fn candidates(
+        &self,
+        sampling: &GraspCandidateSettings,
+        rng: &mut ChaCha8Rng,
+    ) -> Result<Vec<Candidate>, ExperimentError> {
+        let environment = CollisionFilter::empty_environment();
+        grasp_candidates(&self.model, &self.allowed, &environment, sampling, rng).map_err(|e| {
+            ExperimentError::BadSetting {
+                field: "candidates".into(),
+                reason: e.to_string(),
+            }
+        })
     }
 }
 
@@ -288,36 +339,47 @@ fn comfort_error(e: ComfortError) -> ExperimentError {
     }
 }
 
-fn first_stable(
+/// Up to `wanted` candidates stable for `op`: spread over the sampling poses (the part of the id
+/// before the last two fields), the first of each pose first.
+fn stable_options(
     chains: &ArmChains,
     candidates: &[Candidate],
     object: &ObjectDescription,
     op: &ModelledOperation,
-) -> Result<Option<Candidate>, ExperimentError> {
+    wanted: usize,
+) -> Result<Vec<Candidate>, ExperimentError> {
+    let mut stable = Vec::new();
     for candidate in candidates {
-        let config =
-            chains
-                .grasp_configuration(candidate)
-                .map_err(|e| ExperimentError::BadSetting {
-                    field: "candidates".into(),
-                    reason: e.to_string(),
-                })?;
-        let verdict = check_grasp(
-            &config,
-            object,
-            op,
-            &GripLimits::thesis(),
-            &CheckOptions::default(),
-        )
-        .map_err(|e| ExperimentError::BadSetting {
-            field: "candidates".into(),
-            reason: e.to_string(),
-        })?;
-        if verdict.is_stable() {
-            return Ok(Some(candidate.clone()));
+        if is_stable_for(chains, candidate, object, op)? {
+            stable.push(candidate.clone());
         }
     }
-    Ok(None)
+    let pose_of = |c: &Candidate| c.id.rsplitn(3, '-').nth(2).unwrap_or_default().to_owned();
+    let mut seen = std::collections::HashSet::new();
+    let (mut first, rest): (Vec<Candidate>, Vec<Candidate>) =
+        stable.into_iter().partition(|c| seen.insert(pose_of(c)));
+    first.extend(rest);
+    first.truncate(wanted);
+    Ok(first)
+}
+
+fn is_stable_for(
+    chains: &ArmChains,
+    candidate: &Candidate,
+    object: &ObjectDescription,
+    op: &ModelledOperation,
+) -> Result<bool, ExperimentError> {
+    let bad = |e: String| ExperimentError::BadSetting {
+        field: "candidates".into(),
+        reason: e,
+    };
+    let config = chains
+        .grasp_configuration(candidate)
+        .map_err(|e| bad(e.to_string()))?;
+    let options = CheckOptions::default();
+    let verdict = check_grasp(&config, object, op, &GripLimits::thesis(), &options)
+        .map_err(|e| bad(e.to_string()))?;
+    Ok(verdict.is_stable())
 }
 
 /// The query of one operation with its grasp candidate (whose grasps and pose are the start).
@@ -344,7 +406,7 @@ pub fn run(settings: &Settings) -> Result<Vec<Row>, ExperimentError> {
     for family in FAMILIES {
         let (object, operations) = family_operations(settings, family)?;
         let scene = bench.scene(&object)?;
-        let grasps = bench.grasps_for(settings, &object, &operations)?;
+        let grasps = bench.grasp_options_for(settings, &object, &operations)?;
         let plans = plan_family(settings, &scene, &operations, &grasps)?;
         rows.extend(family_rows(family, &plans));
     }
@@ -358,25 +420,90 @@ fn plan_family(
     settings: &Settings,
     scene: &ComfortScene,
     operations: &[ModelledOperation],
-    grasps: &[Option<Candidate>],
+    grasps: &[Vec<Candidate>],
 ) -> Result<FamilyPlans, ExperimentError> {
     let mut plans = Vec::new();
     for (k, planner) in ComfortPlannerKind::ALL.into_iter().enumerate() {
         let started = Instant::now();
         let mut answers = Vec::new();
-        for (i, (op, grasp)) in operations.iter().zip(grasps).enumerate() {
-            let Some(candidate) = grasp else {
-                answers.push(None);
-                continue;
-            };
+        for (i, (op, options)) in operations.iter().zip(grasps).enumerate() {
             let mut rng = ChaCha8Rng::seed_from_u64(settings.seed ^ ((k as u64) << 32) ^ i as u64);
-            let q = query(op, candidate, settings.weights, planner).map_err(comfort_error)?;
-            answers.push(crate::comfort::plan_comfort(scene, &q, &settings.search, &mut rng).ok());
+            let plan = plan_operation(scene, op, options, settings, planner, &mut rng)
+                .map_err(comfort_error)?;
+            answers.push(plan);
         }
         let ms = started.elapsed().as_secs_f64() * 1e3 / operations.len().max(1) as f64;
         plans.push((planner, answers, ms));
     }
     Ok(plans)
+}
+
+/// One planner on one operation whose robot may hold the object with any of `options` (the
+/// robot's configuration of Eq. 7.1 includes its grasps). The optimising planners share their
+/// multi-start budget (`search.starts`) among the options and keep the best answer by their own
+/// weights; they first draw no more random-planner starts than `search.attempts` per option, and
+/// only when no option answers so, as many as the random planner. The random planner (§7.4.2:
+/// the first feasible robot configuration at a random object pose) takes the options in a random
+/// order and keeps the first that answers. `None` when no option answers; `Err` only for a bad
+/// request.
+pub fn plan_operation(
+    scene: &ComfortScene,
+    op: &ModelledOperation,
+    options: &[Candidate],
+    settings: &Settings,
+    planner: ComfortPlannerKind,
+    rng: &mut ChaCha8Rng,
+) -> Result<Option<ComfortPlan>, ComfortError> {
+    let mut order: Vec<&Candidate> = options.iter().collect();
+    if planner == ComfortPlannerKind::Random {
+        for i in (1..order.len()).rev() {
+            order.swap(i, rng.random_range(0..=i));
+        }
+        return best_over(scene, op, &order, settings, planner, &settings.search, rng);
+    }
+    let full = ComfortSettings {
+        starts: settings.search.starts.div_ceil(options.len().max(1)),
+        ..settings.search.clone()
+    };
+    let quick = ComfortSettings {
+        random_attempts: full.attempts,
+        ..full.clone()
+    };
+    match best_over(scene, op, &order, settings, planner, &quick, rng)? {
+        Some(plan) => Ok(Some(plan)),
+        None => best_over(scene, op, &order, settings, planner, &full, rng),
+    }
+}
+
+/// The best answer of `planner` over `options` with `search` (the random planner: the first).
+fn best_over(
+    scene: &ComfortScene,
+    op: &ModelledOperation,
+    options: &[&Candidate],
+    settings: &Settings,
+    planner: ComfortPlannerKind,
+    search: &ComfortSettings,
+    rng: &mut ChaCha8Rng,
+) -> Result<Option<ComfortPlan>, ComfortError> {
+    let weights = settings.weights.for_planner(planner);
+    let score =
+        |p: &ComfortPlan| weights.muscular * p.muscular + weights.peripersonal * p.peripersonal;
+    let mut best: Option<ComfortPlan> = None;
+    for candidate in options {
+        let q = query(op, candidate, settings.weights, planner)?;
+        let plan = match crate::comfort::plan_comfort(scene, &q, search, rng) {
+            Ok(plan) => plan,
+            Err(ComfortError::Infeasible(_)) => continue,
+            Err(e) => return Err(e),
+        };
+        if planner == ComfortPlannerKind::Random {
+            return Ok(Some(plan));
+        }
+        if best.as_ref().is_none_or(|b| score(&plan) > score(b)) {
+            best = Some(plan);
+        }
+    }
+    Ok(best)
 }
 
 fn family_rows(family: &str, plans: &FamilyPlans) -> Vec<Row> {
@@ -754,8 +881,9 @@ mod tests {
         assert!((muscular.comfort - plan.muscular).abs() < 1e-9);
     }
 
-    /// The comfort planner answers every operation with a stable grasp; where the random planner
-    /// finds an answer too (it may not within its draws), the comfort planner's is better.
+    /// On every test operation the comfort and the random planner answer with at least one of the
+    /// stable grasp options, every answer re-checks feasible and stable, and the comfort planner's
+    /// best answer beats the random planner's best.
     #[test]
     fn comfort_planner_is_feasible_stable_and_beats_random_on_every_operation() {
         let settings = small();
@@ -763,32 +891,54 @@ mod tests {
         for family in FAMILIES {
             let (object, operations) = family_operations(&settings, family).unwrap();
             let scene = bench.scene(&object).unwrap();
-            let grasps = bench.grasps_for(&settings, &object, &operations).unwrap();
-            let mut planned = 0;
-            for (i, (op, grasp)) in operations.iter().zip(&grasps).enumerate() {
-                let Some(candidate) = grasp else { continue };
-                let run = |planner| {
-                    let q = query(op, candidate, settings.weights, planner).unwrap();
-                    let mut rng = ChaCha8Rng::seed_from_u64(i as u64);
-                    let plan = plan_comfort(&scene, &q, &settings.search, &mut rng);
-                    if let Ok(plan) = &plan {
-                        assert_feasible(&scene, &q, plan);
+            let options = bench
+                .grasp_options_for(&settings, &object, &operations)
+                .unwrap();
+            for (i, (op, options)) in operations.iter().zip(&options).enumerate() {
+                assert!(!options.is_empty(), "{family} {i}: no stable grasp");
+                let best = |planner| {
+                    let mut best = f64::NEG_INFINITY;
+                    for candidate in options {
+                        let q = query(op, candidate, settings.weights, planner).unwrap();
+                        let mut rng = ChaCha8Rng::seed_from_u64(i as u64);
+                        if let Ok(plan) = plan_comfort(&scene, &q, &settings.search, &mut rng) {
+                            assert_feasible(&scene, &q, &plan);
+                            best = best.max(plan.comfort);
+                        }
                     }
-                    plan
+                    best
                 };
-                let best = run(ComfortPlannerKind::Comfort).unwrap();
-                let Ok(random) = run(ComfortPlannerKind::Random) else {
-                    continue;
-                };
-                assert!(
-                    best.comfort > random.comfort,
-                    "{family} {i}: comfort {} <= random {}",
-                    best.comfort,
-                    random.comfort
+                let (comfort, random) = (
+                    best(ComfortPlannerKind::Comfort),
+                    best(ComfortPlannerKind::Random),
                 );
-                planned += 1;
+                assert!(random.is_finite(), "{family} {i}: no random answer");
+                assert!(
+                    comfort > random,
+                    "{family} {i}: comfort {comfort} <= random {random}"
+                );
             }
-            assert!(planned > 0, "{family}: no operation had a stable grasp");
+        }
+    }
+
+    /// Every cut of the circle and every drilling of the grid has a stable grasp option (seven of
+    /// the sixteen cuts had none among opposite-edge grasps alone).
+    #[test]
+    fn every_operation_of_both_families_has_a_stable_grasp_option() {
+        let settings = Settings::default();
+        let bench = Bench::new(&settings).unwrap();
+        for family in FAMILIES {
+            let (object, operations) = family_operations(&settings, family).unwrap();
+            let options = bench
+                .grasp_options_for(&settings, &object, &operations)
+                .unwrap();
+            let missing: Vec<usize> = (0..options.len())
+                .filter(|&i| options[i].is_empty())
+                .collect();
+            assert!(
+                missing.is_empty(),
+                "{family}: no stable grasp for {missing:?}"
+            );
         }
     }
 
