@@ -410,7 +410,6 @@ impl<R: Rng> Connector<'_, R> {
             Side::Left => grasp.left,
             Side::Right => grasp.right,
         };
-        let com = self.scene.object().centre_of_mass;
         for _ in 0..self.intersection.max_draws {
             if found.len() + 1 >= self.intersection.samples || Instant::now() >= self.deadline {
                 break;
@@ -418,7 +417,7 @@ impl<R: Rng> Connector<'_, R> {
             let pose = sample_object_pose(
                 &goal.object_pose,
                 &kept_grasp,
-                &com,
+                self.scene.hold(),
                 &self.intersection,
                 self.rng,
             );

@@ -44,6 +44,16 @@ impl GravityHold {
         &self.object
     }
 
+    /// The grip wrench limits `f-`, `f+` of Eq. 4.2.
+    pub fn limits(&self) -> &GripLimits {
+        &self.limits
+    }
+
+    /// The object's weight `m g`, N.
+    pub fn weight(&self) -> f64 {
+        self.object.mass * self.options.gravity
+    }
+
     /// Whether `grippers` hold the object at `object_pose` (Eq. 4.2 with the weight only).
     ///
     /// Errors: bad input of the stability check (non-finite pose, no gripper, bad object).

@@ -17,6 +17,8 @@
 //! - [`plan_contact_transition`] (Algorithm 2's PlanTransition, chapter 6): the motion between two
 //!   configurations of an object resting on the environment, gripper by gripper, or carried.
 //! - [`thin_trajectory`]: a reply's points, every 0.1 s and at each gripper event.
+//! - [`HangingLoad`], [`hanging_rotation`]: object poses where one gripper holds a heavy object
+//!   alone (Fig. 5.11), aimed at by SampleIntersection.
 //! - [`GraspGraph`] (Fig. 5.6), [`sample_intersection`] (SampleIntersection), Connect and
 //!   [`plan_regrasp`] (PlanRegrasp): the whole regrasp of Algorithm 1 in [`RegraspScene`], from
 //!   one [`RegraspState`] to another, as one 14-joint trajectory with [`GripperEvent`]s.
@@ -30,6 +32,7 @@ mod contact_transition;
 mod error;
 mod grasp_graph;
 mod gravity_hold;
+mod hanging_pose;
 mod joint_path;
 mod motion_plan;
 mod plan_regrasp;
@@ -59,6 +62,7 @@ pub use contact_transition::{
 pub use error::RegraspError;
 pub use grasp_graph::{GraspGraph, GraspNode, SAME_PLACEMENT_TOLERANCE, same_placement};
 pub use gravity_hold::GravityHold;
+pub use hanging_pose::{HangingLoad, hanging_rotation};
 pub use joint_path::{
     JointPath, densify, distance, interpolate, max_joint_step, motion_is_valid, path_is_valid,
     path_length, subdivisions,

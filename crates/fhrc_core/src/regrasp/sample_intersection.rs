@@ -5,12 +5,14 @@
 
 use std::time::Instant;
 
-use nalgebra::{Isometry3, Point3, Translation3, Unit, UnitQuaternion, Vector3};
+use nalgebra::{Isometry3, Translation3, Unit, UnitQuaternion, Vector3};
 use rand::{Rng, RngExt};
 use serde::{Deserialize, Serialize};
 
 use super::baxter_scene::{BaxterScene, concat, split};
 use super::error::{RegraspError, require_setting};
+use super::gravity_hold::GravityHold;
+use super::hanging_pose::{HangingLoad, hanging_rotation};
 use super::regrasp_scene::{RegraspScene, RegraspState};
 use crate::robot::BimanualGrasp;
 use crate::stability::Side;
@@ -28,9 +30,10 @@ pub struct IntersectionSettings {
     pub translation_range: f64,
     /// Largest rotation of a perturbed pose, rad (default 0.8).
     pub rotation_range: f64,
-    /// Fraction of the draws that turn the object towards a pose with its centre of mass straight
-    /// below or above the kept gripper (default 0.5): the poses where one gripper holds a heavy
-    /// object (thesis Fig. 5.11 b, d).
+    /// Fraction of the draws that turn the object to a hanging pose, its centre of mass (nearly)
+    /// straight below or above the kept gripper with gravity's torque about the grip within the
+    /// grip limits (default 0.5): the poses where one gripper holds a heavy object (thesis
+    /// Fig. 5.11 b, d; [`hanging_rotation`](super::hanging_pose::hanging_rotation)).
     pub balanced_fraction: f64,
     /// Whether the object where it is is the first candidate (default true).
     pub include_current: bool,
@@ -76,21 +79,21 @@ impl IntersectionSettings {
     }
 }
 
-/// An object pose near `current` (Algorithm 1, SampleIntersection line 4) for an object held by a
-/// gripper at `kept` (its pose in the object frame) with its centre of mass at `centre_of_mass`
-/// (object frame): either the kept gripper moved by up to `translation_range` per axis and the
-/// object turned randomly by up to `rotation_range`, or, with probability `balanced_fraction`, the
-/// centre of mass moved by up to `translation_range` per axis and the object turned about it part
-/// or all of the way to where it is straight below or above the kept gripper (then about the
-/// vertical by up to `rotation_range`).
+/// An object pose near `current` (Algorithm 1, SampleIntersection line 4) for an object (`hold`'s)
+/// held by a gripper at `kept` (its pose in the object frame): either the kept gripper moved by up
+/// to `translation_range` per axis and the object turned randomly by up to `rotation_range`, or,
+/// with probability `balanced_fraction`, a hanging pose (thesis Fig. 5.11 b, d): the centre of
+/// mass moved by up to `translation_range` per axis and the object turned about it the least way
+/// that puts the gripper's gravity torque within the grip limits ([`hanging_rotation`]), then
+/// about the vertical by up to `rotation_range`. A hanging pose the limits cannot give (an object
+/// too heavy for one gripper) falls back to the perturbed one.
 pub fn sample_object_pose(
     current: &Isometry3<f64>,
     kept: &Isometry3<f64>,
-    centre_of_mass: &Point3<f64>,
+    hold: &GravityHold,
     settings: &IntersectionSettings,
     rng: &mut impl Rng,
 ) -> Isometry3<f64> {
-    let gripper = current * kept;
     let range = settings.translation_range;
     let offset = Vector3::from_fn(|_, _| {
         if range > 0.0 {
@@ -100,14 +103,21 @@ pub fn sample_object_pose(
         }
     });
     if rng.random_bool(settings.balanced_fraction) {
-        // Turned about its centre of mass, which moves by the offset.
-        let rotation =
-            balanced_rotation(current, kept, centre_of_mass, settings.rotation_range, rng);
-        let com = current * centre_of_mass;
-        let lever = rotation * centre_of_mass.coords;
-        return Isometry3::from_parts(Translation3::from(com.coords + offset - lever), rotation);
+        let load = HangingLoad::new(kept, hold);
+        if let Some(rotation) = hanging_rotation(current, kept, &load, settings.rotation_range, rng)
+        {
+            // Turned about its centre of mass, which moves by the offset.
+            let centre_of_mass = hold.object().centre_of_mass;
+            let com = current * centre_of_mass;
+            let lever = rotation * centre_of_mass.coords;
+            return Isometry3::from_parts(
+                Translation3::from(com.coords + offset - lever),
+                rotation,
+            );
+        }
     }
     // The kept gripper moved by the offset: object = gripper' * kept^-1 with gripper' = (R, p).
+    let gripper = current * kept;
     let rotation = random_turn(settings.rotation_range, rng) * current.rotation;
     let lever = rotation * kept.translation.vector;
     Isometry3::from_parts(
@@ -124,34 +134,6 @@ fn random_turn(range: f64, rng: &mut impl Rng) -> UnitQuaternion<f64> {
         }
         _ => UnitQuaternion::identity(),
     }
-}
-
-/// The object's rotation turned towards the one that puts the lever from the kept gripper to the
-/// centre of mass straight down or up (whichever is nearer): by a random fraction in [0.3, 1] of
-/// the least rotation that does, then by a random yaw within `range`.
-fn balanced_rotation(
-    current: &Isometry3<f64>,
-    kept: &Isometry3<f64>,
-    centre_of_mass: &Point3<f64>,
-    range: f64,
-    rng: &mut impl Rng,
-) -> UnitQuaternion<f64> {
-    let lever = current.rotation * (centre_of_mass.coords - kept.translation.vector);
-    let up = match lever.z.partial_cmp(&0.0) {
-        Some(std::cmp::Ordering::Greater) => true,
-        Some(std::cmp::Ordering::Less) => false,
-        _ => rng.random_bool(0.5),
-    };
-    let vertical = if up { Vector3::z() } else { -Vector3::z() };
-    let align = UnitQuaternion::rotation_between(&lever, &vertical)
-        .unwrap_or_else(UnitQuaternion::identity);
-    let part = UnitQuaternion::identity().slerp(&align, rng.random_range(0.3..=1.0));
-    let yaw = if range > 0.0 {
-        rng.random_range(-range..=range)
-    } else {
-        0.0
-    };
-    UnitQuaternion::from_axis_angle(&Vector3::z_axis(), yaw) * part * current.rotation
 }
 
 /// SampleIntersection (Algorithm 1, §5.2.3): up to `k = settings.samples` configurations where the
@@ -178,7 +160,6 @@ pub fn sample_intersection(
         Side::Left => grasp.left,
         Side::Right => grasp.right,
     };
-    let com = scene.object().centre_of_mass;
     let mut found = Vec::new();
     let Ok(baxter) = scene.baxter_scene(&near.joints) else {
         return found;
@@ -191,7 +172,7 @@ pub fn sample_intersection(
         let pose = if draw == 0 {
             near.object_pose
         } else {
-            sample_object_pose(&near.object_pose, &kept_grasp, &com, settings, rng)
+            sample_object_pose(&near.object_pose, &kept_grasp, scene.hold(), settings, rng)
         };
         if let Some(state) = intersection_at(scene, &baxter, grasp, kept, near, &pose, rng) {
             found.push(state);
@@ -234,8 +215,21 @@ mod tests {
 
     use super::*;
 
+    /// A 0.2 kg, 0.6 x 0.4 m board with its centre of mass at its centre.
+    fn board() -> GravityHold {
+        GravityHold::thesis(crate::task::ObjectDescription {
+            name: "board".into(),
+            shape: crate::task::ObjectShape::Box {
+                size: Vector3::new(0.6, 0.4, 0.02),
+            },
+            mass: 0.2,
+            centre_of_mass: nalgebra::Point3::origin(),
+            friction: 0.5,
+        })
+    }
+
     #[test]
-    fn balanced_poses_turn_the_centre_of_mass_towards_under_or_over_the_kept_gripper() {
+    fn hanging_poses_put_the_centre_of_mass_near_under_or_over_the_kept_gripper() {
         let settings = IntersectionSettings {
             balanced_fraction: 1.0,
             ..IntersectionSettings::default()
@@ -244,12 +238,12 @@ mod tests {
         let kept = Isometry3::translation(0.3, 0.0, 0.0);
         let mut rng = ChaCha8Rng::seed_from_u64(1);
         for _ in 0..50 {
-            let pose = sample_object_pose(&current, &kept, &Point3::origin(), &settings, &mut rng);
+            let pose = sample_object_pose(&current, &kept, &board(), &settings, &mut rng);
             let gripper = (pose * kept).translation.vector;
-            let com = pose * Point3::origin();
+            let com = pose * nalgebra::Point3::origin();
             let lever = com.coords - gripper;
-            // At least 30 % of the way from level (0.3 m horizontal) to straight below or above.
-            assert!(lever.xy().norm() < 0.3 * (0.3 * std::f64::consts::FRAC_PI_2).cos() + 1e-9);
+            // Within the 58° that the 0.5 N m limit allows a 0.2 kg board 0.3 m out.
+            assert!(lever.xy().norm() < 0.3 * 0.85, "{lever}");
             assert!((lever.norm() - 0.3).abs() < 1e-9);
             assert!((com.coords - current.translation.vector).amax() <= 0.15 + 1e-12);
         }
@@ -265,7 +259,7 @@ mod tests {
         let kept = Isometry3::translation(0.0, 0.2, 0.0);
         let mut rng = ChaCha8Rng::seed_from_u64(2);
         for _ in 0..50 {
-            let pose = sample_object_pose(&current, &kept, &Point3::origin(), &settings, &mut rng);
+            let pose = sample_object_pose(&current, &kept, &board(), &settings, &mut rng);
             assert!(pose.rotation.angle_to(&current.rotation) <= 0.8 + 1e-9);
             let moved = (pose * kept).translation.vector - (current * kept).translation.vector;
             assert!(moved.amax() <= 0.15 + 1e-12);
