@@ -12,5 +12,9 @@ grasp_candidates:                 # chapter 5: grasps on the board's edges, boar
     object_position: [0.55, 0.0, 0.15]   # the board's task pose in base, m
     object_yaw: 1.5707963267948966       # rad about base z: its short edges on Baxter's left and right
     mode: bimanual                       # left | right | bimanual | any
+fallback_grasp_pose:              # chapter 5: the board's task pose when the one above leaves an operation uncovered
+  object_position: [0.7, 0.0, 0.0]       # m in base
+  object_yaws: [0.7853981633974483, -0.7853981633974483, 2.356194490192345, -2.356194490192345]  # held by two adjacent edges; []: no fallback
 contact_candidates:               # chapter 6: placements on the environment with presses and grasps
   count: 1172                     # default sample_count (the thesis' largest set)
+max_reply_bytes: 1000000          # bytes; the in-air circular cut with motions is 160-180 KB (60000 for peers on an unpatched rustdds)

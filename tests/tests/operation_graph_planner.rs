@@ -3,18 +3,19 @@
 use std::sync::{Mutex, MutexGuard};
 use std::time::Duration;
 
-use fhrc_core::graph::ArmChains;
+use fhrc_core::graph::{ArmChains, ArmContact};
 use fhrc_core::regrasp::{
-    ContactTransitionScene, NEUTRAL_ARM, TrajectorySpec, ValidationSettings, concat, full_joints,
-    validate_trajectory_around,
+    ContactTransitionScene, GravityHold, GripperAction, GripperEvent, HeldObjectCheck, NEUTRAL_ARM,
+    RegraspPlan, RegraspScene, RegraspState, RegraspTimes, TrajectorySpec, ValidationSettings,
+    concat, full_joints, split, validate_trajectory, validate_trajectory_around,
 };
 use fhrc_core::robot::RobotModel;
 use fhrc_core::robot::collision::{AllowedCollisions, Environment};
-use fhrc_core::stability::{CheckOptions, GripLimits, check_contacts, check_grasp};
+use fhrc_core::stability::{CheckOptions, GripLimits, Side, check_contacts, check_grasp};
 use fhrc_core::task::{
     ModelledOperation, ObjectDescription, OperationLibrary, TaskPattern, model_task,
 };
-use fhrc_msgs::msg::{Configuration, ManipulationPlan};
+use fhrc_msgs::msg::{Configuration, GripperEvent as EventMsg, ManipulationPlan, Transition};
 use fhrc_msgs::srv::{PlanTaskRequest as Request, PlanTaskResponse as Response};
 use fhrc_ros::convert::{
     BaxterArms, candidate_from_msg, pose_from_msg, task_to_msg, trajectory_from_msg,
@@ -441,9 +442,14 @@ fn configuration_joints(msg: &Configuration) -> [f64; 14] {
 
 /// Every transition carries a trajectory that starts at its `from` configuration (the neutral
 /// pose for the first), ends at its `to` configuration, has its gripper events at its points, and
-/// passes the independent checker with the object where the `from` configuration has it. Returns
-/// the trajectories' durations, s.
-fn assert_executable_motions(plan: &ManipulationPlan, scene: &ContactTransitionScene) -> Vec<f64> {
+/// passes the independent checker with the object where the `from` configuration has it, or, for
+/// the regrasps of a board `held` in the air, with the board moving with the grippers that hold
+/// it ([`assert_held_regrasp`]). Returns the trajectories' durations, s.
+fn assert_executable_motions(
+    plan: &ManipulationPlan,
+    scene: &ContactTransitionScene,
+    held: Option<&ObjectDescription>,
+) -> Vec<f64> {
     assert_eq!(plan.transitions.len(), plan.steps.len(), "from_start first");
     assert!(plan.transitions[0].from_start);
     let mut durations = Vec::new();
@@ -493,12 +499,132 @@ fn assert_executable_motions(plan: &ManipulationPlan, scene: &ContactTransitionS
             },
         };
         let pose = pose_from_msg(&object.object_pose, "object_pose").unwrap();
-        if let Err(e) = validate_trajectory_around(&trajectory, &spec, &pose) {
-            panic!("transition {k}: {e}");
+        match held {
+            Some(board) if !t.from_start => assert_held_regrasp(k, t, object, board),
+            _ => {
+                if let Err(e) = validate_trajectory_around(&trajectory, &spec, &pose) {
+                    panic!("transition {k}: {e}");
+                }
+            }
         }
         durations.push(trajectory.duration());
     }
     durations
+}
+
+/// The regrasp state of a `from` configuration message.
+fn regrasp_start(from: &Configuration) -> RegraspState {
+    let arms = BaxterArms::new(&RobotModel::baxter().unwrap()).unwrap();
+    let candidate = candidate_from_msg(from, "from", &arms).unwrap();
+    let grasp = |contact: &ArmContact| match contact {
+        ArmContact::Grasp(g) => Some(*g),
+        _ => None,
+    };
+    RegraspState {
+        object_pose: candidate.object_pose,
+        joints: full_joints(&candidate),
+        left: grasp(&candidate.left.contact),
+        right: grasp(&candidate.right.contact),
+    }
+}
+
+/// The gripper events of transition `t` (trajectory `q`) as the core's, each closing gripper's
+/// grasp where it closes on the board the other gripper holds.
+fn regrasp_events(
+    t: &Transition,
+    start: &RegraspState,
+    q: &fhrc_core::regrasp::JointTrajectory<14>,
+) -> Vec<GripperEvent> {
+    let chains = ArmChains::new(&RobotModel::baxter().unwrap()).unwrap();
+    let gripper = |side: Side, joints: &[f64; 14]| {
+        let (l, r) = split(joints);
+        let arm = if side == Side::Left { l } else { r };
+        chains.chain(side).pose(&arm).unwrap()
+    };
+    let (mut left, mut right) = (start.left, start.right);
+    let mut events = Vec::new();
+    for e in &t.gripper_events {
+        let time = f64::from(e.time_from_start.sec) + f64::from(e.time_from_start.nanosec) * 1e-9;
+        let side = if e.side == EventMsg::SIDE_LEFT {
+            Side::Left
+        } else {
+            Side::Right
+        };
+        let point = q
+            .points
+            .iter()
+            .find(|p| (p.time_from_start - time).abs() < 1e-6)
+            .unwrap();
+        let (action, grasp) = if e.action == EventMsg::ACTION_OPEN {
+            (GripperAction::Open, None)
+        } else {
+            let (kept, g) = match side {
+                Side::Left => (Side::Right, right.expect("a gripper holds the board")),
+                Side::Right => (Side::Left, left.expect("a gripper holds the board")),
+            };
+            let board = gripper(kept, &point.positions) * g.inverse();
+            let closed = board.inverse() * gripper(side, &point.positions);
+            (GripperAction::Close, Some(closed))
+        };
+        match side {
+            Side::Left => left = grasp,
+            Side::Right => right = grasp,
+        }
+        events.push(GripperEvent {
+            side,
+            action,
+            time,
+            grasp,
+        });
+    }
+    events
+}
+
+/// An in-air regrasp `t` from `from`, cut at its gripper events: every stretch passes the
+/// independent checker with the board moving with the grippers that hold it, stable under
+/// gravity (thesis grip limits) at every waypoint.
+fn assert_held_regrasp(k: usize, t: &Transition, from: &Configuration, board: &ObjectDescription) {
+    let model = RobotModel::baxter().unwrap();
+    let read = |path: &str| std::fs::read_to_string(workspace_root().join(path)).unwrap();
+    let allowed =
+        AllowedCollisions::from_yaml_str(&read("config/robot/baxter_allowed_collisions.yaml"))
+            .unwrap();
+    let environment = fhrc_core::experiments::CollisionFilter::empty_environment();
+    let hold = GravityHold::thesis(board.clone());
+    let scene = RegraspScene::new(&model, &allowed, &environment, hold, 0.0).unwrap();
+    let start = regrasp_start(from);
+    let trajectory = trajectory_from_msg(&t.trajectory, "trajectory").unwrap();
+    let events = regrasp_events(t, &start, &trajectory);
+    let regrasp = RegraspPlan {
+        trajectory,
+        events,
+        grasps: Vec::new(),
+        waypoints: Vec::new(),
+        attempts: 1,
+        times: RegraspTimes::default(),
+    };
+    for (i, phase) in regrasp.phases(&start).iter().enumerate() {
+        let grasps: Vec<_> = [(Side::Left, phase.left), (Side::Right, phase.right)]
+            .into_iter()
+            .filter_map(|(side, g)| g.map(|g| (side, g)))
+            .collect();
+        let spec = TrajectorySpec {
+            checker: scene.checker(),
+            joint_names: t.trajectory.joint_names.clone(),
+            rest: scene.model_configuration(&[0.0; 14]),
+            held: Some(HeldObjectCheck {
+                grasps,
+                stability: Some((board.clone(), GripLimits::thesis(), CheckOptions::default())),
+            }),
+            settings: ValidationSettings {
+                max_period: 0.5,
+                ..ValidationSettings::default()
+            },
+        };
+        if let Err(e) = validate_trajectory(&phase.trajectory, &spec) {
+            panic!("transition {k}, phase {i}: {e}");
+        }
+    }
 }
 
 /// Plans `pattern` on `environment` with environment contacts and motions, checks every motion
@@ -532,6 +658,7 @@ async fn plan_checked_motions(
 ) -> (Response, f64) {
     let modelled = model_task(task, &OperationLibrary::thesis()).unwrap();
     let planner = Planner::connect(suite.domain);
+    let request_mode = request.contact_mode;
     let request = Request {
         use_inline_task: true,
         task: task_to_msg(task, Default::default()),
@@ -551,7 +678,8 @@ async fn plan_checked_motions(
     assert_covers_in_order_with_start(&reply.plan, modelled.operations.len());
     assert_stable(&reply.plan, &task.object, &modelled.operations);
     let scene = motion_scene(&task.object, environment);
-    let durations = assert_executable_motions(&reply.plan, &scene);
+    let in_air = (request_mode != Request::CONTACTS_ENVIRONMENT).then_some(&task.object);
+    let durations = assert_executable_motions(&reply.plan, &scene, in_air);
     eprintln!(
         "{what} with motions: {elapsed:.2} s, {} transitions, durations {durations:.1?} s, reply {} bytes, layers {:?} {:.2?}; {}",
         reply.plan.transitions.len(),
@@ -589,6 +717,32 @@ async fn a_grasps_only_plan_gets_its_regrasps_from_the_regrasp_planner() {
             .iter()
             .all(|t| !t.gripper_events.is_empty())
     );
+    suite.stop();
+}
+
+#[tokio::test(flavor = "multi_thread")]
+async fn an_in_air_circular_cut_is_planned_with_executable_motions_by_the_default_config() {
+    // No stable grasp resists the whole circular cut at the configured task pose, so the default
+    // config holds the board at its fallback pose (two adjacent edges). A light board (thesis
+    // Fig. 5.11) is regrasped where it is; the plan's regrasps make a reply over one datagram.
+    let suite = Suite::start_with(&["regrasp_planner"]);
+    let mut core_task = task("circular_cut", 0, "air-cut-motions");
+    core_task.object.mass = 0.05;
+    let request = Request {
+        sample_count: 1000,
+        seed: 1,
+        ..Default::default()
+    };
+    let (reply, elapsed) =
+        plan_checked_motions(&suite, &core_task, request, "", "in-air circular cut").await;
+    assert!(reply.plan.regrasp_count > 0, "{}", reply.message);
+    assert!(
+        reply.message.contains("fallback_grasp_pose"),
+        "{}",
+        reply.message
+    );
+    // Target 5 s on the 2-core development machine; the bound leaves room for a loaded CI host.
+    assert!(elapsed < 30.0, "{elapsed:.1} s");
     suite.stop();
 }
 

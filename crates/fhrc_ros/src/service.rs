@@ -178,6 +178,8 @@ pub fn cdr_size<T: serde::Serialize>(message: &T) -> usize {
     cdr_encoding::to_vec::<T, byteorder::LittleEndian>(message).map_or(usize::MAX, |b| b.len())
 }
 
-/// The largest reply a node sends by default, bytes: one loopback datagram, with a margin for
-/// the DDS-RPC headers, so the planners' replies also reach peers on an unpatched rustdds.
+/// One loopback datagram, bytes, with a margin for the DDS-RPC headers: the largest reply that
+/// reaches a peer on an unpatched rustdds (which drops fragmented replies). The plan service's
+/// default limit is larger (`operation_graph_planner`'s `max_reply_bytes`, 1 MB: plans with
+/// regrasps need it); set it to this for such peers.
 pub const MAX_REPLY_BYTES: usize = 60_000;

@@ -46,9 +46,17 @@ pub struct Settings {
     /// plan_motions: the period is doubled up to this, s, while the reply is over
     /// `max_reply_bytes`; beyond it the request gets an error.
     pub max_reply_period: f64,
-    /// The largest reply, bytes (one loopback datagram by default: compact replies).
+    /// The largest reply, bytes (default [`DEFAULT_MAX_REPLY_BYTES`]).
     pub max_reply_bytes: usize,
 }
+
+/// The default largest `/fhrc/plan` reply, bytes: 1 MB. The in-air circular cut with motions
+/// (20 operations, 9-11 regrasps, a point every 0.1 s) is a 160-180 KB reply, so one datagram
+/// (60 KB, [`fhrc_ros::service::MAX_REPLY_BYTES`]) is too small for plans with regrasps; the
+/// patched rustdds delivers fragmented replies (vendor/README.md), and baxter_bridge takes up to
+/// 100 000 points per trajectory. A peer on an unpatched rustdds 0.15.1 needs `max_reply_bytes:
+/// 60000`.
+pub const DEFAULT_MAX_REPLY_BYTES: usize = 1_000_000;
 
 impl Default for Settings {
     fn default() -> Self {
@@ -69,35 +77,35 @@ impl Default for Settings {
             max_transitions: 60,
             reply_period: 0.1,
             max_reply_period: 0.4,
-            max_reply_bytes: fhrc_ros::service::MAX_REPLY_BYTES,
+            max_reply_bytes: DEFAULT_MAX_REPLY_BYTES,
         }
     }
 }
 
-/// Where the board is held in the air when its configured task pose cannot resist every
-/// operation (off by default: `object_yaws` empty). At the default task pose (short edges on
+/// Where the board is held in the air when its configured task pose cannot resist every operation
+/// (on by default; `object_yaws: []` turns it off). At the default task pose (short edges on
 /// Baxter's left and right) two grippers resist a 45 N cut only along the line between them, so
 /// most of a circular cut has no stable grasp (thesis grip limits, Eq. 4.2). At (0.7, 0, 0) m
 /// turned by +-45 and +-135 deg about `base` z (`object_yaws: [0.785, -0.785, 2.356, -2.356]`)
-/// Baxter holds the board by two adjacent edges and every cut direction has stable grasps; a
-/// light board's regrasps there validate only when the reply keeps a point every 0.1 s (raise
-/// `max_reply_bytes`): the follower's interpolation between 0.4 s points can take the carried
-/// board into the torso.
+/// Baxter holds the board by two adjacent edges and every cut direction has stable grasps (49-230
+/// stable candidates per operation of the circular cut out of 1000). Trying it costs a second
+/// candidate set and stability table, only for requests the configured pose cannot cover.
 #[derive(Debug, Clone, PartialEq, Deserialize)]
 #[serde(deny_unknown_fields, default)]
 pub struct FallbackGraspPose {
     /// The board centre in `base`, m (default (0.7, 0, 0)).
     pub object_position: [f64; 3],
-    /// The board's turns about `base` z, rad; each candidate draws one (default none: no
-    /// fallback).
+    /// The board's turns about `base` z, rad; each candidate draws one (default +-45 and +-135
+    /// deg; empty: no fallback).
     pub object_yaws: Vec<f64>,
 }
 
 impl Default for FallbackGraspPose {
     fn default() -> Self {
+        use std::f64::consts::{FRAC_PI_4, PI};
         Self {
             object_position: [0.7, 0.0, 0.0],
-            object_yaws: Vec::new(),
+            object_yaws: vec![FRAC_PI_4, -FRAC_PI_4, PI - FRAC_PI_4, FRAC_PI_4 - PI],
         }
     }
 }
