@@ -39,8 +39,9 @@ use crate::task::patterns::TaskPattern;
 
 /// The heavy board's mass, kg: one gripper cannot hold the level chapter-5 board by its short
 /// edge (0.2 x 9.81 x 0.3 = 0.59 N m about the grasp, beyond the 0.5 N m grip limit), so it must be
-/// turned before a gripper lets go (Fig. 5.11). At the default 0.5 kg Baxter cannot turn the board
-/// far enough with both grippers on it.
+/// turned before a gripper lets go (Fig. 5.11). At the default 0.5 kg the grip limits leave the
+/// kept gripper only poses within about 20 deg of hanging the board straight below or above it, and
+/// Baxter rarely reaches those with both grippers still on the board.
 pub const HEAVY_MASS: f64 = 0.2;
 
 /// The light board's mass, kg: one gripper holds it at any grasp.
