@@ -1,7 +1,9 @@
 //! Chapter-5 candidates: grasps sampled uniformly over the board's graspable edges, solved by
 //! inverse kinematics with the board at its task pose, collision-free (thesis §5.2.1).
 
-use rand::{Rng, RngExt};
+use rand::{Rng, RngExt, SeedableRng};
+use rand_chacha::ChaCha8Rng;
+use rayon::prelude::*;
 use serde::{Deserialize, Serialize};
 
 use super::candidate::{ArmContact, ArmState, Candidate};
@@ -141,10 +143,24 @@ fn paired_candidates(
     let attempts = per_arm.saturating_mul(settings.attempts_per_candidate);
     let lefts = samplers(settings, GraspMode::Left)?;
     let rights = samplers(settings, GraspMode::Right)?;
+    // Each arm and yaw draws its grasps from its own generator, seeded from `rng` in order, so the
+    // searches run in parallel and the set does not depend on the number of threads.
+    let jobs: Vec<(&GraspSampler, u64)> = lefts
+        .iter()
+        .zip(&rights)
+        .flat_map(|(left, right)| [left, right])
+        .map(|sampler| (sampler, rng.random::<u64>()))
+        .collect();
+    let grasps = jobs
+        .par_iter()
+        .map(|(sampler, seed)| {
+            let mut own = ChaCha8Rng::seed_from_u64(*seed);
+            arm_grasps(sampler, filter, per_arm, attempts, &mut own)
+        })
+        .collect::<Result<Vec<_>, GraphError>>()?;
     let mut pairs = Vec::new();
-    for (yaw, (left, right)) in lefts.iter().zip(&rights).enumerate() {
-        let l = arm_grasps(left, filter, per_arm, attempts, rng)?;
-        let r = arm_grasps(right, filter, per_arm, attempts, rng)?;
+    for (yaw, both) in grasps.chunks(2).enumerate() {
+        let (l, r) = (&both[0], &both[1]);
         for (i, a) in l.iter().enumerate() {
             pairs.extend(
                 r.iter()
@@ -289,5 +305,42 @@ impl ArmChains {
             object_pose: candidate.object_pose,
             grippers,
         })
+    }
+}
+
+#[cfg(test)]
+mod tests {
+    use super::*;
+
+    const BAXTER_ALLOWED: &str =
+        include_str!("../../../../config/robot/baxter_allowed_collisions.yaml");
+
+    fn bimanual_set(threads: usize, yaws: Vec<f64>) -> Vec<Candidate> {
+        let model = RobotModel::baxter().unwrap();
+        let allowed = AllowedCollisions::from_yaml_str(BAXTER_ALLOWED).unwrap();
+        let mut settings = GraspCandidateSettings {
+            count: 60,
+            object_yaws: yaws,
+            ..GraspCandidateSettings::default()
+        };
+        settings.sampling.mode = GraspMode::Bimanual;
+        let environment = CollisionFilter::empty_environment();
+        let pool = rayon::ThreadPoolBuilder::new()
+            .num_threads(threads)
+            .build()
+            .unwrap();
+        pool.install(|| {
+            let mut rng = ChaCha8Rng::seed_from_u64(3);
+            grasp_candidates(&model, &allowed, &environment, &settings, &mut rng).unwrap()
+        })
+    }
+
+    #[test]
+    fn bimanual_sets_do_not_depend_on_the_number_of_threads() {
+        for yaws in [vec![], vec![0.0, std::f64::consts::FRAC_PI_2]] {
+            let one = bimanual_set(1, yaws.clone());
+            assert_eq!(one.len(), 60);
+            assert_eq!(bimanual_set(3, yaws), one);
+        }
     }
 }
