@@ -86,7 +86,7 @@ impl GravityHold {
 }
 
 #[cfg(test)]
-mod tests {
+pub(super) mod tests {
     use nalgebra::{SMatrix, Translation3, UnitQuaternion, Vector3};
 
     use super::*;
@@ -104,8 +104,8 @@ mod tests {
         }
     }
 
-    /// A gripper at `pose` whose arm is never the limit (zero Jacobian).
-    fn gripper(pose: Isometry3<f64>) -> GripperState {
+    /// A left gripper at `pose` whose arm is never the limit (zero Jacobian).
+    pub(in crate::regrasp) fn gripper(pose: Isometry3<f64>) -> GripperState {
         GripperState {
             side: Side::Left,
             pose,

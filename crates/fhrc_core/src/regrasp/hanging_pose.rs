@@ -188,13 +188,12 @@ pub fn hanging_rotation(
 
 #[cfg(test)]
 mod tests {
-    use nalgebra::{SMatrix, Translation3};
+    use nalgebra::Translation3;
     use rand::SeedableRng;
     use rand_chacha::ChaCha8Rng;
 
     use super::*;
-    use crate::robot::ARM_DOF;
-    use crate::stability::{GripperState, Side};
+    use crate::regrasp::gravity_hold::tests::gripper;
     use crate::task::{ObjectDescription, ObjectShape};
 
     fn board(mass: f64) -> GravityHold {
@@ -218,17 +217,6 @@ mod tests {
             Vector3::new(-1.0, 0.0, 0.0),
         ]);
         Isometry3::from_parts(Translation3::new(0.28, along, 0.0), rotation)
-    }
-
-    /// The gripper at `pose` whose arm is never the limit (zero Jacobian).
-    fn gripper(pose: Isometry3<f64>) -> GripperState {
-        GripperState {
-            side: Side::Left,
-            pose,
-            jacobian: SMatrix::zeros(),
-            effort_limit: [50.0; ARM_DOF],
-            gravity_torque: [0.0; ARM_DOF],
-        }
     }
 
     #[test]
