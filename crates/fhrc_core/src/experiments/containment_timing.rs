@@ -96,12 +96,15 @@ pub struct Row {
     pub operations: usize,
     /// `|Qs|`.
     pub set_size: usize,
-    /// Plan-N: stability table by Algorithm 3, s.
+    /// Plan-N: stability table by Algorithm 3 on every core, s.
     pub naive_table_s: f64,
-    /// Plan-Cont: stability table by Algorithm 4 (containment graph included), s.
+    /// Plan-Cont: stability table by Algorithm 4 (containment graph included) on every core, s.
     pub containment_table_s: f64,
     /// `naive_table_s / containment_table_s`.
     pub speed_up: f64,
+    /// `naive / containment` with both tables built on one thread (as the thesis' implementation):
+    /// the algorithmic gain, apart from how well each strategy uses several cores.
+    pub speed_up_one_thread: f64,
     /// Problems (QPs) Plan-N solved.
     pub naive_problems: usize,
     /// Problems (QPs) Plan-Cont solved.
@@ -154,17 +157,23 @@ pub fn run(settings: &Settings) -> Result<Vec<Row>, GraphError> {
                 &settings.sets.candidates,
             )?;
             let seed = set_seed(settings.sets.seed, number, size);
-            let table = |strategy| {
+            let table = |strategy, threads: usize| {
+                let pool = rayon::ThreadPoolBuilder::new()
+                    .num_threads(threads)
+                    .build()
+                    .map_err(|e| ExperimentError::bad_setting("threads", e.to_string()))?;
                 let start = Instant::now();
-                let (table, counts) = contact_table(
-                    &prepared,
-                    &candidates,
-                    &chains,
-                    &settings.sets.limits,
-                    &settings.sets.options,
-                    strategy,
-                    seed,
-                )?;
+                let (table, counts) = pool.install(|| {
+                    contact_table(
+                        &prepared,
+                        &candidates,
+                        &chains,
+                        &settings.sets.limits,
+                        &settings.sets.options,
+                        strategy,
+                        seed,
+                    )
+                })?;
                 Ok::<_, GraphError>((table, counts, start.elapsed().as_secs_f64()))
             };
             let configs: Vec<_> = candidates
@@ -178,6 +187,7 @@ pub fn run(settings: &Settings) -> Result<Vec<Row>, GraphError> {
                 naive_table_s: 0.0,
                 containment_table_s: 0.0,
                 speed_up: 0.0,
+                speed_up_one_thread: 0.0,
                 naive_problems: 0,
                 containment_problems: 0,
                 inferred: [0, 0, 0],
@@ -191,11 +201,16 @@ pub fn run(settings: &Settings) -> Result<Vec<Row>, GraphError> {
                 thesis_operation_graph_s: thesis_operation_graph_s(number, size),
                 thesis_containment_graph_s: thesis_containment_graph_s(number, size),
             };
+            let (mut naive_one_thread_s, mut containment_one_thread_s) = (0.0, 0.0);
             for _ in 0..settings.repeats {
-                let (naive, naive_counts, naive_s) = table(FindStrategy::Naive)?;
-                let (cont, cont_counts, cont_s) =
-                    table(FindStrategy::Containment(settings.sets.tolerance))?;
-                row.identical_tables &= naive == cont;
+                let containment = FindStrategy::Containment(settings.sets.tolerance);
+                let (naive, naive_counts, naive_s) = table(FindStrategy::Naive, ALL_CORES)?;
+                let (cont, cont_counts, cont_s) = table(containment, ALL_CORES)?;
+                let (naive_1, _, naive_1_s) = table(FindStrategy::Naive, 1)?;
+                let (cont_1, _, cont_1_s) = table(containment, 1)?;
+                row.identical_tables &= naive == cont && naive_1 == naive && cont_1 == naive;
+                naive_one_thread_s += naive_1_s;
+                containment_one_thread_s += cont_1_s;
                 row.naive_table_s += naive_s;
                 row.containment_table_s += cont_s;
                 row.naive_problems = naive_counts.problems_solved;
@@ -221,6 +236,7 @@ pub fn run(settings: &Settings) -> Result<Vec<Row>, GraphError> {
             row.containment_graph_s /= n;
             row.operation_graph_s /= n;
             row.speed_up = row.naive_table_s / row.containment_table_s.max(1e-12);
+            row.speed_up_one_thread = naive_one_thread_s / containment_one_thread_s.max(1e-12);
             rows.push(row);
         }
     }
@@ -238,6 +254,9 @@ fn fewest_solves(graph: &ContainmentGraph, table: &crate::graph::StableTable) ->
         })
         .sum()
 }
+
+/// A rayon pool size for every core.
+const ALL_CORES: usize = 0;
 
 /// Keys, operation graph and Dijkstra: the plan's configuration changes (`None` when an operation
 /// is uncovered).
@@ -258,8 +277,8 @@ fn shortest_changes(
 /// The rows as markdown tables beside the thesis' (tables 6.2 and 6.3).
 pub fn format_table(rows: &[Row]) -> String {
     let mut table = String::from(
-        "| task | Qs | Plan-N table, s | Plan-Cont table, s | N / Cont | QPs N | QPs Cont | inferred stable / unstable / interpolated | decided Cont (fewest by containment) | same table | thesis Plan-N, s | thesis Plan-Cont, s | thesis N / Cont |\n\
-         |---:|---:|---:|---:|---:|---:|---:|---:|---:|---|---:|---:|---:|\n",
+        "| task | Qs | Plan-N table, s | Plan-Cont table, s | N / Cont | N / Cont, 1 thread | QPs N | QPs Cont | inferred stable / unstable / interpolated | decided Cont (fewest by containment) | same table | thesis Plan-N, s | thesis Plan-Cont, s | thesis N / Cont |\n\
+         |---:|---:|---:|---:|---:|---:|---:|---:|---:|---:|---|---:|---:|---:|\n",
     );
     for r in rows {
         let (tn, tc, tr) = r.thesis_operation_graph_s.map_or(
@@ -274,12 +293,13 @@ pub fn format_table(rows: &[Row]) -> String {
         );
         let _ = writeln!(
             table,
-            "| {} | {} | {:.3} | {:.3} | {:.1} | {} | {} | {} / {} / {} | {} ({}) | {} | {tn} | {tc} | {tr} |",
+            "| {} | {} | {:.3} | {:.3} | {:.1} | {:.1} | {} | {} | {} / {} / {} | {} ({}) | {} | {tn} | {tc} | {tr} |",
             r.task,
             r.set_size,
             r.naive_table_s,
             r.containment_table_s,
             r.speed_up,
+            r.speed_up_one_thread,
             r.naive_problems,
             r.containment_problems,
             r.inferred[0],
@@ -345,6 +365,7 @@ mod tests {
             naive_table_s: 2.0,
             containment_table_s: 1.0,
             speed_up: 2.0,
+            speed_up_one_thread: 3.5,
             naive_problems: 10,
             containment_problems: 5,
             inferred: [1, 2, 3],
@@ -359,7 +380,7 @@ mod tests {
             thesis_containment_graph_s: thesis_containment_graph_s(2, 1172),
         };
         let table = format_table(&[row]);
-        for text in ["2087.8", "135.8", "15.4", "1.25", "7 (6)"] {
+        for text in ["2087.8", "135.8", "15.4", "1.25", "7 (6)", "| 3.5 |"] {
             assert!(table.contains(text), "{text} missing:\n{table}");
         }
     }
