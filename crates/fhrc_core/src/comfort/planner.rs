@@ -137,7 +137,8 @@ pub struct ComfortSettings {
     /// Candidates tried to find the starts (default 800).
     pub attempts: usize,
     /// Object poses the random planner draws at most (default 50 000): most random poses are out
-    /// of the other arm's reach or out of the person's.
+    /// of the other arm's reach or out of the person's. The optimisers draw as many when they find
+    /// no start otherwise.
     pub random_attempts: usize,
     /// Where random object poses are drawn, a box in `base` (m): Baxter's reach in front of it.
     pub region_min: [f64; 3],

@@ -5,8 +5,10 @@
 //! The robot's configuration of Eq. 7.1 includes its grasps. For every operation the planners
 //! choose among a few bimanual grasps: the chapter-5 grasp candidates of the board (§5.2.1) stable
 //! for that operation at their sampling pose, each configuration also a first start. Two sets are
-//! sampled: the board lengthwise or crosswise in front of Baxter, held at two opposite edges, and
-//! the board turned by odd multiples of 45 degrees further out, held at two adjacent edges. The
+//! sampled: the board turned by odd multiples of 45 degrees 0.72 m out, held at two adjacent edges
+//! (sampled first, so its grasps come first among an operation's options), and the board
+//! lengthwise, crosswise or at 45 degrees in front of Baxter (at 45 degrees no grasp pair is
+//! reachable there, so all its candidates hold two opposite edges). The
 //! grip limits (13 N across a gripper's fingers' plane, 13 N pulling, 100 N pushing) let two
 //! opposite-edge grasps resist the 45 N cut only along the line between them, so seven of the
 //! sixteen cuts of the circle had no stable opposite-edge grasp; adjacent-edge grasps push along
@@ -440,9 +442,10 @@ fn plan_family(
 
 /// One planner on one operation whose robot may hold the object with any of `options` (the
 /// robot's configuration of Eq. 7.1 includes its grasps). The optimising planners share their
-/// multi-start budget (`search.starts`) among the options and keep the best answer by their own
-/// weights; they first draw no more random-planner starts than `search.attempts` per option, and
-/// only when no option answers so, as many as the random planner. The random planner (§7.4.2:
+/// multi-start budget (`search.starts`, rounded up per option) among the options and keep the best
+/// answer by their own weights; they first draw no more random-planner starts than
+/// `search.attempts` per option, and only when no option answers so, as many as the random
+/// planner. The random planner (§7.4.2:
 /// the first feasible robot configuration at a random object pose) takes the options in a random
 /// order and keeps the first that answers. `None` when no option answers; `Err` only for a bad
 /// request.

@@ -142,7 +142,7 @@ pub struct Row {
 ///
 /// # Complexity
 /// Per task and size: naive `size x operations x nF` QPs; containment fewer, plus the graph's
-/// O(size^2) contact-set comparisons within pose groups.
+/// O(size^2) contact-set comparisons within gravity groups.
 pub fn run(settings: &Settings) -> Result<Vec<Row>, GraphError> {
     settings.validate()?;
     let chains = ArmChains::new(&RobotModel::baxter().map_err(ExperimentError::from)?)?;

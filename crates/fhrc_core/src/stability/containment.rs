@@ -32,7 +32,7 @@ use serde::{Deserialize, Serialize};
 
 use super::configuration::{ContactConfiguration, ContactPoint, Side};
 
-/// The grid pitches of "the same contact" and "the same pose".
+/// The grid pitches of "the same contact" and "the same direction of gravity".
 #[derive(Debug, Clone, Copy, PartialEq, Serialize, Deserialize)]
 #[serde(default, deny_unknown_fields)]
 pub struct ContainmentTolerance {
