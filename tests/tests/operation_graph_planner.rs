@@ -26,6 +26,10 @@ use fhrc_system_tests::ros::{TaskClient, node_args};
 use fhrc_system_tests::{NodeProcess, fresh_domain, require_isolation, workspace_root};
 use ros2_client::Client;
 
+/// The plan service's reply limit in `config/operation_graph_planner.yaml` (`max_reply_bytes`),
+/// which the planner keeps a reply within by thinning its trajectories.
+const PLAN_REPLY_LIMIT: usize = 1_000_000;
+
 /// One suite at a time: each test's planning keeps both cores busy, and a second suite starting
 /// beside it could miss DDS discovery deadlines.
 static ONE_AT_A_TIME: Mutex<()> = Mutex::new(());
@@ -641,7 +645,7 @@ async fn plan_contact_motions(pattern: &str, environment: &str, samples: u32) ->
     };
     let (reply, elapsed) =
         plan_checked_motions(&suite, &core_task, request, environment, pattern).await;
-    assert!(fhrc_ros::service::cdr_size(&reply) <= fhrc_ros::service::MAX_REPLY_BYTES);
+    assert!(fhrc_ros::service::cdr_size(&reply) <= PLAN_REPLY_LIMIT);
     suite.stop();
     (reply, elapsed)
 }

@@ -242,8 +242,11 @@ mod tests {
             let gripper = (pose * kept).translation.vector;
             let com = pose * nalgebra::Point3::origin();
             let lever = com.coords - gripper;
-            // Within the 58° that the 0.5 N m limit allows a 0.2 kg board 0.3 m out.
-            assert!(lever.xy().norm() < 0.3 * 0.85, "{lever}");
+            // The lever lies along the kept gripper's x, so the weight twists it about y and z
+            // only, within 0.9 x their 0.1 and 0.15 N m limits: a horizontal lever of at most
+            // 0.9 hypot(0.1, 0.15) / (0.2 x 9.81) = 8.3 cm (16 degrees out of the 0.3 m).
+            let most = 0.9 * 0.1_f64.hypot(0.15) / (0.2 * 9.81);
+            assert!(lever.xy().norm() <= most + 1e-9, "{lever}");
             assert!((lever.norm() - 0.3).abs() < 1e-9);
             assert!((com.coords - current.translation.vector).amax() <= 0.15 + 1e-12);
         }
