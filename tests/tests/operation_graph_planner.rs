@@ -745,6 +745,8 @@ async fn an_in_air_circular_cut_is_planned_with_executable_motions_by_the_defaul
         "{}",
         reply.message
     );
+    let size = fhrc_ros::service::cdr_size(&reply);
+    assert!(size > fhrc_ros::service::MAX_REPLY_BYTES, "{size} bytes");
     // Target 5 s on the 2-core development machine; the bound leaves room for a loaded CI host.
     assert!(elapsed < 30.0, "{elapsed:.1} s");
     suite.stop();
