@@ -6,7 +6,9 @@
 use std::time::Instant;
 
 use nalgebra::{Isometry3, Translation3, Unit, UnitQuaternion, Vector3};
-use rand::{Rng, RngExt};
+use rand::{Rng, RngExt, SeedableRng};
+use rand_chacha::ChaCha8Rng;
+use rayon::prelude::*;
 use serde::{Deserialize, Serialize};
 
 use super::baxter_scene::{BaxterScene, concat, split};
@@ -136,6 +138,9 @@ fn random_turn(range: f64, rng: &mut impl Rng) -> UnitQuaternion<f64> {
     }
 }
 
+/// Object poses [`sample_intersection`] draws and solves together (in parallel).
+pub const DRAWS_PER_ROUND: usize = 16;
+
 /// SampleIntersection (Algorithm 1, §5.2.3): up to `k = settings.samples` configurations where the
 /// bimanual `grasp` holds the object and the gripper of `kept` alone holds it stable under gravity
 /// ([`GravityHold`](super::GravityHold)), both arms collision-free with the object. The first
@@ -143,10 +148,12 @@ fn random_turn(range: f64, rng: &mut impl Rng) -> UnitQuaternion<f64> {
 /// is regrasped in place, thesis Fig. 5.11), then poses from [`sample_object_pose`]; IK is seeded with `near`'s joints, so the
 /// arm that holds the object in `near` keeps its joints when the pose is unchanged.
 ///
-/// Stops early, with what it found, at `deadline`.
+/// The draws are made in rounds of [`DRAWS_PER_ROUND`], each round's poses and IK seeds drawn in
+/// order from `rng` and solved in parallel, so the result does not depend on the thread count.
+/// Stops early, with what it found, at `deadline` (checked between rounds).
 ///
 /// # Complexity
-/// At most `max_draws + 1` bimanual IK solves, collision checks and grasp LPs.
+/// At most `max_draws + 1` bimanual IK solves (over the cores), collision checks and grasp LPs.
 pub fn sample_intersection(
     scene: &RegraspScene,
     grasp: &BimanualGrasp,
@@ -165,18 +172,32 @@ pub fn sample_intersection(
         return found;
     };
     let first = usize::from(!settings.include_current);
-    for draw in first..=settings.max_draws {
-        if found.len() >= settings.samples || deadline.is_some_and(|d| Instant::now() >= d) {
-            break;
-        }
-        let pose = if draw == 0 {
-            near.object_pose
-        } else {
-            sample_object_pose(&near.object_pose, &kept_grasp, scene.hold(), settings, rng)
-        };
-        if let Some(state) = intersection_at(scene, &baxter, grasp, kept, near, &pose, rng) {
-            found.push(state);
-        }
+    let mut draws = (first..=settings.max_draws).peekable();
+    while found.len() < settings.samples
+        && deadline.is_none_or(|d| Instant::now() < d)
+        && draws.peek().is_some()
+    {
+        let round: Vec<(Isometry3<f64>, u64)> = draws
+            .by_ref()
+            .take(DRAWS_PER_ROUND)
+            .map(|draw| {
+                let pose = if draw == 0 {
+                    near.object_pose
+                } else {
+                    sample_object_pose(&near.object_pose, &kept_grasp, scene.hold(), settings, rng)
+                };
+                (pose, rng.random::<u64>())
+            })
+            .collect();
+        let states: Vec<Option<RegraspState>> = round
+            .par_iter()
+            .map(|(pose, seed)| {
+                let mut own = ChaCha8Rng::seed_from_u64(*seed);
+                intersection_at(scene, &baxter, grasp, kept, near, pose, &mut own)
+            })
+            .collect();
+        let wanted = settings.samples - found.len();
+        found.extend(states.into_iter().flatten().take(wanted));
     }
     found
 }
