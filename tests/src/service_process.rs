@@ -63,6 +63,12 @@ where
         (&self.ros.node, &self.client)
     }
 
+    /// Another client of the service on the test process's node, for calls sent together (a
+    /// reply to one of two concurrent calls on one client is read by whichever call reads first).
+    pub fn another_client(&mut self) -> Client<Req, Resp> {
+        create_client::<Req, Resp>(&mut self.ros.node, self.ros.mapping, &self.service).unwrap()
+    }
+
     /// Closes the client and stops the node, which must exit cleanly.
     pub async fn stop(self) {
         drop(self.client);

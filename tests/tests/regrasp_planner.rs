@@ -17,6 +17,7 @@ use fhrc_msgs::msg::{Configuration, GripperEvent as EventMsg};
 use fhrc_msgs::srv::{PlanRegraspRequest as Request, PlanRegraspResponse as Response};
 use fhrc_ros::convert::{BaxterArms, object_to_msg, pose_to_msg};
 use fhrc_ros::names;
+use fhrc_ros::service::{CallOptions, call};
 use fhrc_system_tests::service_process::ServiceProcess;
 use fhrc_system_tests::{require_isolation, workspace_root};
 use rand::SeedableRng;
@@ -234,6 +235,43 @@ async fn a_light_board_is_regrasped_from_another_process_and_the_trajectory_vali
     assert!(reply.planning_time > 0.0);
     assert_eq!(reply.gripper_events.len(), 4, "{}", reply.message);
     assert_executable(&scene, &reply, start, goal);
+    service.stop().await;
+}
+
+#[tokio::test(flavor = "multi_thread", worker_threads = 2)]
+async fn requests_sent_together_are_each_answered_with_their_own_regrasp() {
+    require_isolation();
+    let object = light_board();
+    let scene = scene(&object);
+    let found = states(&scene, 4, 13);
+    let mut service = ServiceProcess::<Request, Response>::start(
+        "regrasp_planner",
+        names::PLAN_REGRASP,
+        &["--set", "workers=2"],
+        Duration::from_secs(20),
+    );
+    let second = service.another_client();
+    let (node, first) = service.client();
+    let options = CallOptions {
+        attempt_timeout: Duration::from_secs(60),
+        attempts: 1,
+        ..CallOptions::default()
+    };
+    let (one, two) = tokio::join!(
+        call(node, first, request(&object, &found[0], &found[1]), options),
+        call(
+            node,
+            &second,
+            request(&object, &found[2], &found[3]),
+            options
+        ),
+    );
+    for (reply, (start, goal)) in [(one, (&found[0], &found[1])), (two, (&found[2], &found[3]))] {
+        let reply = reply.expect("a reply to each of the two requests");
+        assert_eq!(reply.error_code, Response::ERROR_NONE, "{}", reply.message);
+        assert_executable(&scene, &reply, start, goal);
+    }
+    drop(second);
     service.stop().await;
 }
 

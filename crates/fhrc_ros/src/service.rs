@@ -20,36 +20,55 @@ pub trait BlockingService<Req, Resp>: Send + Sync + 'static {
     fn describe(&self, response: &Resp) -> String;
 }
 
-/// Serves `server` until SIGINT/SIGTERM: one request at a time, each answered on a blocking
-/// thread so the node keeps spinning (discovery, other requests queue) while it computes.
+/// Serves `server` until SIGINT/SIGTERM, answering up to `workers` requests at once (at least
+/// one), each on a blocking thread so the node keeps spinning (discovery, further requests queue)
+/// while it computes. A reply goes out as soon as its request is answered, in any order (each
+/// carries its request's id).
 pub async fn serve_blocking<Req, Resp, S>(
     server: &Server<Req, Resp>,
     service: &Arc<S>,
     log: &NodeLog,
+    workers: usize,
 ) where
     Req: Message + Send + 'static,
     Resp: Message + Send + 'static,
     S: BlockingService<Req, Resp>,
 {
+    use futures::StreamExt;
     let shutdown = shutdown_signal();
     tokio::pin!(shutdown);
+    let requests = server.receive_request_stream();
+    tokio::pin!(requests);
+    let mut in_flight = futures::stream::FuturesUnordered::new();
     loop {
         tokio::select! {
             () = &mut shutdown => return,
-            request = server.async_receive_request() => match request {
-                Ok((id, request)) => {
+            request = requests.next(), if in_flight.len() < workers.max(1) => match request {
+                Some(Ok((id, request))) => {
                     let worker = Arc::clone(service);
-                    let response = tokio::task::spawn_blocking(move || worker.answer(&request))
-                        .await
-                        .unwrap_or_else(|e| service.internal_error(e.to_string()));
-                    log.info(&service.describe(&response));
-                    if let Err(e) = server.async_send_response(id, response).await {
-                        log.warn(&format!("could not answer: {e:?}"));
-                    }
+                    let answer = tokio::task::spawn_blocking(move || worker.answer(&request));
+                    in_flight.push(async move { (id, answer.await) });
                 }
-                Err(e) => log.warn(&format!("dropped a request that could not be read: {e:?}")),
+                Some(Err(e)) => log.warn(&format!("dropped a request that could not be read: {e:?}")),
+                None => return,
             },
+            Some((id, answered)) = in_flight.next() => {
+                let response = answered.unwrap_or_else(|e| service.internal_error(e.to_string()));
+                log.info(&service.describe(&response));
+                if let Err(e) = server.async_send_response(id, response).await {
+                    log.warn(&format!("could not answer: {e:?}"));
+                }
+            }
         }
+    }
+}
+
+/// The number of requests a node answers at once when its config says 0: one per core.
+pub fn workers_or_cores(workers: usize) -> usize {
+    if workers > 0 {
+        workers
+    } else {
+        std::thread::available_parallelism().map_or(1, std::num::NonZero::get)
     }
 }
 
@@ -169,6 +188,74 @@ where
         attempts: options.attempts.max(1),
         timeout: options.attempt_timeout,
     })
+}
+
+/// A client whose calls wait the match grace ([`CallOptions::grace`]) only until one of them was
+/// answered: the first request after a match can be lost against some peers, later ones go to a
+/// matched server. A node that calls a service many times per request (the plan service's
+/// regrasps and stability chunks) saves the grace on every call but the first.
+pub struct MatchedClient<Req: Message, Resp: Message> {
+    client: Client<Req, Resp>,
+    answered: std::sync::atomic::AtomicBool,
+}
+
+impl<Req: Message, Resp: Message> std::fmt::Debug for MatchedClient<Req, Resp> {
+    fn fmt(&self, f: &mut std::fmt::Formatter<'_>) -> std::fmt::Result {
+        f.debug_struct("MatchedClient")
+            .field("answered", &self.answered)
+            .finish_non_exhaustive()
+    }
+}
+
+impl<Req, Resp> MatchedClient<Req, Resp>
+where
+    Req: Message + Clone + 'static,
+    Resp: Message + 'static,
+{
+    /// Wraps `client`; its first call waits the grace.
+    pub fn new(client: Client<Req, Resp>) -> Self {
+        Self {
+            client,
+            answered: std::sync::atomic::AtomicBool::new(false),
+        }
+    }
+
+    /// The client itself.
+    pub fn client(&self) -> &Client<Req, Resp> {
+        &self.client
+    }
+
+    /// `options` with no grace once a call was answered.
+    pub fn options(&self, options: CallOptions) -> CallOptions {
+        if self.answered.load(std::sync::atomic::Ordering::Relaxed) {
+            CallOptions {
+                grace: Duration::ZERO,
+                ..options
+            }
+        } else {
+            options
+        }
+    }
+
+    /// Records that a call through [`Self::client`] was answered.
+    pub fn mark_answered(&self) {
+        self.answered
+            .store(true, std::sync::atomic::Ordering::Relaxed);
+    }
+
+    /// [`call`] with the grace only until a call was answered.
+    pub async fn call(
+        &self,
+        node: &Node,
+        request: Req,
+        options: CallOptions,
+    ) -> Result<Resp, CallError> {
+        let reply = call(node, &self.client, request, self.options(options)).await;
+        if reply.is_ok() {
+            self.mark_answered();
+        }
+        reply
+    }
 }
 
 /// The size of `message` in CDR (little endian), bytes: what a reply costs on the wire before the

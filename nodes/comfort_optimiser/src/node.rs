@@ -24,7 +24,7 @@ pub async fn run(args: &NodeArgs) -> Result<(), StartError> {
         names::OPTIMISE_COMFORT,
     )?;
     log.info(&format!("ready: serving {}", names::OPTIMISE_COMFORT));
-    service::serve_blocking(&server, &service, &log).await;
+    service::serve_blocking(&server, &service, &log, 1).await;
     log.info("shutting down");
     drop((server, log));
     ros.shutdown().await;

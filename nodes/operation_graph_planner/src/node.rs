@@ -19,12 +19,12 @@ use fhrc_msgs::srv::{
 use fhrc_msgs::tf2_msgs::TFMessage;
 use fhrc_msgs::visualization_msgs::MarkerArray;
 use fhrc_ros::convert::{Thinning, modelled_operation_to_msg, object_to_msg};
-use fhrc_ros::service::{CallError, CallOptions, call};
+use fhrc_ros::service::{CallError, CallOptions, MatchedClient};
 use fhrc_ros::stability_client::{DEFAULT_MAX_ENTRIES, check_stability_batched};
 use fhrc_ros::startup::{NodeLog, StartError, entity_error, shutdown_signal};
 use fhrc_ros::topics::{advertise, advertise_with, subscribe_with};
 use fhrc_ros::{NodeArgs, RosNode, config, names, qos, service};
-use ros2_client::{Client, Node, Publisher, Server, Subscription};
+use ros2_client::{Node, Publisher, Server, Subscription};
 
 use crate::comfort_steps;
 use crate::markers::{PlanView, plan_markers, view_steps};
@@ -42,10 +42,12 @@ struct Endpoints {
     progress: Publisher<PlanProgress>,
     markers: Publisher<MarkerArray>,
     tf_static: Publisher<TFMessage>,
-    stability: Client<CheckStabilityRequest, CheckStabilityResponse>,
-    get_task: Client<GetTaskRequest, GetTaskResponse>,
-    regrasp: Client<PlanRegraspRequest, PlanRegraspResponse>,
-    comfort: Client<OptimiseComfortRequest, OptimiseComfortResponse>,
+    stability: MatchedClient<CheckStabilityRequest, CheckStabilityResponse>,
+    get_task: MatchedClient<GetTaskRequest, GetTaskResponse>,
+    /// One client per transition planned at once (`motion_batch`): a reply to one of several
+    /// concurrent calls on one client is read, and dropped, by whichever call reads first.
+    regrasp: Vec<MatchedClient<PlanRegraspRequest, PlanRegraspResponse>>,
+    comfort: MatchedClient<OptimiseComfortRequest, OptimiseComfortResponse>,
 }
 
 /// Runs the node until SIGINT/SIGTERM.
@@ -74,7 +76,8 @@ pub async fn run(args: &NodeArgs) -> Result<(), StartError> {
     );
     let mut ros = RosNode::start(args, "operation_graph_planner")?;
     let log = ros.logger();
-    let endpoints = create_endpoints(&mut ros.node, ros.mapping)?;
+    let workers = service::workers_or_cores(planning.settings.motion_batch);
+    let endpoints = create_endpoints(&mut ros.node, ros.mapping, workers)?;
     log.info(&format!("ready: serving {}", names::PLAN));
     serve(&ros.node, &endpoints, &planning, &log).await;
     log.info("shutting down");
@@ -86,18 +89,34 @@ pub async fn run(args: &NodeArgs) -> Result<(), StartError> {
 fn create_endpoints(
     node: &mut Node,
     mapping: ros2_client::ServiceMapping,
+    motion_workers: usize,
 ) -> Result<Endpoints, StartError> {
+    let regrasp = (0..motion_workers.max(1))
+        .map(|_| matched_client(node, mapping, names::PLAN_REGRASP))
+        .collect::<Result<_, _>>()?;
     Ok(Endpoints {
         tasks: subscribe_with(node, names::TASKS, qos::latched())?,
         plan: service::create_server(node, mapping, names::PLAN)?,
         progress: advertise(node, names::PLAN_PROGRESS)?,
         markers: advertise(node, names::MARKERS)?,
         tf_static: advertise_with(node, names::TF_STATIC, qos::latest_latched())?,
-        stability: service::create_client(node, mapping, names::CHECK_STABILITY)?,
-        get_task: service::create_client(node, mapping, names::GET_TASK)?,
-        regrasp: service::create_client(node, mapping, names::PLAN_REGRASP)?,
-        comfort: service::create_client(node, mapping, names::OPTIMISE_COMFORT)?,
+        stability: matched_client(node, mapping, names::CHECK_STABILITY)?,
+        get_task: matched_client(node, mapping, names::GET_TASK)?,
+        regrasp,
+        comfort: matched_client(node, mapping, names::OPTIMISE_COMFORT)?,
     })
+}
+
+fn matched_client<Req, Resp>(
+    node: &mut Node,
+    mapping: ros2_client::ServiceMapping,
+    name: &str,
+) -> Result<MatchedClient<Req, Resp>, StartError>
+where
+    Req: ros2_client::Message + fhrc_msgs::RosInterface + Clone + 'static,
+    Resp: ros2_client::Message + 'static,
+{
+    service::create_client(node, mapping, name).map(MatchedClient::new)
 }
 
 async fn serve(node: &Node, endpoints: &Endpoints, planning: &Arc<Planning>, log: &NodeLog) {
@@ -367,7 +386,10 @@ impl<'a> PlanRun<'a> {
             let Ok(step_request) = step.map_err(|note| kept.push(note)) else {
                 continue;
             };
-            let reply = call(self.node, &self.endpoints.comfort, step_request, options)
+            let reply = self
+                .endpoints
+                .comfort
+                .call(self.node, step_request, options)
                 .await
                 .map_err(|e| unavailable(names::OPTIMISE_COMFORT, "comfort_optimiser", &e))?;
             match reply.error_code {
@@ -400,16 +422,15 @@ impl<'a> PlanRun<'a> {
             attempts: 1,
             ..CallOptions::default()
         };
-        let reply = call(
-            self.node,
-            &self.endpoints.get_task,
-            GetTaskRequest {
-                task_id: id.to_owned(),
-            },
-            options,
-        )
-        .await
-        .ok()?;
+        let request = GetTaskRequest {
+            task_id: id.to_owned(),
+        };
+        let reply = self
+            .endpoints
+            .get_task
+            .call(self.node, request, options)
+            .await
+            .ok()?;
         reply.found.then_some(reply.task)
     }
 
@@ -421,7 +442,7 @@ impl<'a> PlanRun<'a> {
             && input.mode == ContactMode::Grasps
             && tokio::time::timeout(
                 wait,
-                service::wait_for_service(self.node, &self.endpoints.regrasp),
+                service::wait_for_service(self.node, self.endpoints.regrasp[0].client()),
             )
             .await
             .is_err()
@@ -437,7 +458,7 @@ impl<'a> PlanRun<'a> {
         if request.optimise_comfort
             && tokio::time::timeout(
                 wait,
-                service::wait_for_service(self.node, &self.endpoints.comfort),
+                service::wait_for_service(self.node, self.endpoints.comfort.client()),
             )
             .await
             .is_err()
@@ -575,15 +596,17 @@ impl<'a> PlanRun<'a> {
             attempts: 1,
             ..CallOptions::default()
         };
+        let stability = &self.endpoints.stability;
         let reply = check_stability_batched(
             self.node,
-            &self.endpoints.stability,
+            stability.client(),
             &request,
             DEFAULT_MAX_ENTRIES,
-            options,
+            stability.options(options),
         )
         .await
         .map_err(|e| unavailable(names::CHECK_STABILITY, "stability_service", &e))?;
+        stability.mark_answered();
         if reply.error_code != CheckStabilityResponse::ERROR_NONE {
             return Err((
                 Response::ERROR_INTERNAL,

@@ -40,6 +40,12 @@ pub struct Settings {
     pub regrasp_timeout: f64,
     /// plan_motions: most transitions planned per request (each failure removes a link).
     pub max_transitions: usize,
+    /// plan_motions: most transitions of the best sequence planned at once (in-air regrasps are
+    /// sent together on as many `/fhrc/plan_regrasp` clients, and regrasp_planner answers its
+    /// `workers` of them at a time; contact transitions run on as many threads). Each transition
+    /// goes between two fixed configurations, so the plan does not depend on this; 0: one per
+    /// core.
+    pub motion_batch: usize,
     /// plan_motions: the reply's trajectories carry a point every `reply_period` s and one at every
     /// gripper event (the plan is timed at 100 Hz; the follower interpolates).
     pub reply_period: f64,
@@ -75,6 +81,7 @@ impl Default for Settings {
             contact_transitions: ContactTransitionSettings::default(),
             regrasp_timeout: 10.0,
             max_transitions: 60,
+            motion_batch: 8,
             reply_period: 0.1,
             max_reply_period: 0.4,
             max_reply_bytes: DEFAULT_MAX_REPLY_BYTES,

@@ -1,5 +1,5 @@
-//! The ROS side of regrasp_planner. Requests are answered one at a time, each on a blocking
-//! thread so the node keeps spinning while it searches.
+//! The ROS side of regrasp_planner. Requests are answered `workers` at a time (one per core by
+//! default), each on a blocking thread so the node keeps spinning while it searches.
 use std::sync::Arc;
 
 use fhrc_msgs::srv::{PlanRegraspRequest, PlanRegraspResponse};
@@ -15,6 +15,7 @@ pub async fn run(args: &NodeArgs) -> Result<(), StartError> {
         config::node_config_path(args.config.as_deref(), "regrasp_planner.yaml").as_deref(),
         &args.overrides,
     )?;
+    let workers = service::workers_or_cores(settings.workers);
     let service = Arc::new(RegraspService::new(settings)?);
     let mut ros = RosNode::start(args, "regrasp_planner")?;
     let log = ros.logger();
@@ -23,8 +24,11 @@ pub async fn run(args: &NodeArgs) -> Result<(), StartError> {
         ros.mapping,
         names::PLAN_REGRASP,
     )?;
-    log.info(&format!("ready: serving {}", names::PLAN_REGRASP));
-    service::serve_blocking(&server, &service, &log).await;
+    log.info(&format!(
+        "ready: serving {} ({workers} at once)",
+        names::PLAN_REGRASP
+    ));
+    service::serve_blocking(&server, &service, &log, workers).await;
     log.info("shutting down");
     drop((server, log));
     ros.shutdown().await;

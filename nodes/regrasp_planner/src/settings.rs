@@ -8,6 +8,9 @@ use serde::Deserialize;
 pub struct Settings {
     /// PlanRegrasp's defaults (attempts, k, motion planning, time budget).
     pub regrasp: RegraspSettings,
+    /// Requests answered at once, each on its own thread (0: one per core): the plan service
+    /// sends the transitions of a sequence together (its `motion_workers`).
+    pub workers: usize,
     /// The search's margin around the environment's boxes, m.
     pub padding: f64,
     /// Largest time budget a request may ask for, s.
@@ -27,6 +30,7 @@ impl Default for Settings {
     fn default() -> Self {
         Self {
             regrasp: RegraspSettings::default(),
+            workers: 0,
             padding: 0.01,
             max_timeout: 60.0,
             max_attempts: 20,

@@ -33,7 +33,7 @@ pub async fn run(args: &NodeArgs) -> Result<(), StartError> {
         names::CHECK_STABILITY,
     )?;
     log.info(&format!("ready: serving {}", names::CHECK_STABILITY));
-    service::serve_blocking(&server, &service, &log).await;
+    service::serve_blocking(&server, &service, &log, 1).await;
     log.info("shutting down");
     drop((server, log));
     ros.shutdown().await;

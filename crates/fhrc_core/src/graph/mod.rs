@@ -28,8 +28,9 @@ pub use keys::{ContactKeys, LinkWeight};
 pub use operation_graph::{GraphNode, OperationGraph};
 pub use plan_picture::plan_picture;
 pub use planners::{
-    PlannedSequence, PlannerKind, PlannerOutcome, TransitionLoopError, first_stable_plan,
-    greedy_plan, min_changes_plan, plan_with_transitions, random_plan,
+    PlannedSequence, PlannerKind, PlannerOutcome, TransitionLoopError, TransitionNeed,
+    first_stable_plan, greedy_plan, min_changes_plan, next_transitions, plan_with_transitions,
+    random_plan,
 };
 pub use sequence::{SequenceStep, StableSequence, StableTable};
 pub use stability_table::{TableChecks, TableCounts, stability_table};

@@ -110,6 +110,69 @@ fn a_failing_transition_is_removed_and_the_graph_searched_again() {
     assert!(planned.removed_links >= 1);
 }
 
+type Pair = (usize, usize);
+
+/// Drives [`next_transitions`] as the plan service does: every unplanned transition of the best
+/// sequence is planned together by `feasible`, until the sequence is complete.
+fn plan_in_batches(
+    graph: &mut OperationGraph,
+    keys: &ContactKeys,
+    feasible: impl Fn(usize, usize) -> bool,
+) -> (PlannedSequence<Pair>, Vec<Vec<Pair>>) {
+    let mut known = std::collections::HashMap::new();
+    let mut batches = Vec::new();
+    loop {
+        match next_transitions(graph, keys, 10, |a, b| known.get(&(a, b)).cloned()).unwrap() {
+            TransitionNeed::Planned(planned) => return (planned, batches),
+            TransitionNeed::Unplanned { pairs, .. } => {
+                for &(a, b) in &pairs {
+                    known.insert((a, b), feasible(a, b).then_some((a, b)));
+                }
+                batches.push(pairs);
+            }
+        }
+    }
+}
+
+#[test]
+fn transitions_planned_in_batches_give_the_sequence_planned_one_by_one() {
+    // c0 covers 0-1, c1 1-3, c2 2-5, c3 4-5, c4 0-5 but shares nothing with the rest.
+    let cands = candidates(&[(1, 1), (1, 2), (3, 3), (3, 4), (5, 5)]);
+    let t = table(&["110000", "011100", "001111", "000011", "000000"]);
+    let keys = ContactKeys::new(&cands, None);
+    let build = || OperationGraph::build(&t, &keys, LinkWeight::GripperMoves, None).unwrap();
+    let failing_sets: [&[(usize, usize)]; 3] = [&[], &[(0, 2)], &[(0, 2), (1, 2)]];
+    for failing in failing_sets {
+        let feasible = |a, b| !failing.contains(&(a, b));
+        let mut one_by_one = build();
+        let sequential = plan_with_transitions(&mut one_by_one, &keys, 10, |a, b| {
+            Ok::<_, ()>(feasible(a, b).then_some((a, b)))
+        })
+        .unwrap();
+        let (batched, batches) = plan_in_batches(&mut build(), &keys, feasible);
+        assert_eq!(batched.sequence, sequential.sequence, "failing {failing:?}");
+        assert_eq!(batched.transitions, sequential.transitions);
+        assert!(batches[0].len() >= sequential.transitions.len().min(1));
+        for (a, b) in batched.transitions {
+            assert!(feasible(a, b));
+        }
+    }
+}
+
+#[test]
+fn next_transitions_returns_every_unplanned_transition_of_the_best_sequence() {
+    let cands = candidates(&[(1, 1), (1, 2), (3, 3)]);
+    let t = table(&["1000", "0110", "0001"]);
+    let keys = ContactKeys::new(&cands, None);
+    let mut graph = OperationGraph::build(&t, &keys, LinkWeight::GripperMoves, None).unwrap();
+    let need = next_transitions(&mut graph, &keys, 10, |_, _| None::<Option<()>>).unwrap();
+    let TransitionNeed::Unplanned { sequence, pairs } = need else {
+        panic!("nothing is planned yet");
+    };
+    assert_eq!(sequence.choices(), vec![0, 1, 1, 2]);
+    assert_eq!(pairs, vec![(0, 1), (1, 2)]);
+}
+
 #[test]
 fn every_transition_failing_ends_with_no_transition() {
     let cands = candidates(&[(1, 1), (3, 3)]);

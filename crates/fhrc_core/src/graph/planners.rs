@@ -239,6 +239,67 @@ pub fn plan_with_transitions<T: Clone, E>(
     }))
 }
 
+/// What [`next_transitions`] found.
+#[derive(Debug, Clone, PartialEq)]
+pub enum TransitionNeed<T> {
+    /// Every transition of the best sequence is planned and feasible.
+    Planned(PlannedSequence<T>),
+    /// The best sequence with the known failures' links removed, and its transitions not planned
+    /// yet, in execution order.
+    Unplanned {
+        /// The sequence.
+        sequence: StableSequence,
+        /// Its unplanned transitions `(from, to)` (indices into the keys; the start is its last).
+        pairs: Vec<(usize, usize)>,
+    },
+}
+
+/// The outer loop of Algorithms 1 and 2 ([`plan_with_transitions`]) for a caller that plans
+/// transitions itself, several at once: searches the graph with the transitions planned so far
+/// (`known(from, to)`: `Some(Some(t))` feasible, `Some(None)` infeasible, `None` not planned),
+/// removing the links of every known failure on the way, and returns the sequence with all its
+/// transitions, or every transition of the best sequence still to plan. Transitions of one
+/// sequence are independent (each goes between two fixed configurations), so they can be planned
+/// together; a failure among them removes its links at the next call.
+pub fn next_transitions<T: Clone>(
+    graph: &mut OperationGraph,
+    keys: &ContactKeys,
+    max_searches: usize,
+    known: impl Fn(usize, usize) -> Option<Option<T>>,
+) -> Result<TransitionNeed<T>, GraphError> {
+    let start = graph.start();
+    let planned = plan_with_transitions(graph, keys, max_searches, |from, to| {
+        Ok::<_, std::convert::Infallible>(match known(from, to) {
+            Some(Some(t)) => Some(Some(t)),
+            Some(None) => None,
+            None => Some(None),
+        })
+    })
+    .map_err(|e| match e {
+        TransitionLoopError::Graph(e) => e,
+        TransitionLoopError::Transition(never) => match never {},
+    })?;
+    let pairs: Vec<(usize, usize)> = transition_pairs(&planned.sequence, keys, start)
+        .into_iter()
+        .zip(&planned.transitions)
+        .filter(|(_, t)| t.is_none())
+        .map(|(pair, _)| pair)
+        .collect();
+    if !pairs.is_empty() {
+        return Ok(TransitionNeed::Unplanned {
+            sequence: planned.sequence,
+            pairs,
+        });
+    }
+    Ok(TransitionNeed::Planned(PlannedSequence {
+        transitions: planned.transitions.into_iter().flatten().collect(),
+        sequence: planned.sequence,
+        from_start: planned.from_start,
+        removed_links: planned.removed_links,
+        searches: planned.searches,
+    }))
+}
+
 /// The consecutive configurations of `sequence` that need a transition, from `start` first.
 fn transition_pairs(
     sequence: &StableSequence,

@@ -1,19 +1,21 @@
 //! plan_motions: the transition loop of Algorithms 1 and 2 with every transition's motion, from
 //! `/fhrc/plan_regrasp` (in-air regrasps, chapter 5) or planned in-process (contact transitions on
 //! the environment, chapter 6), a failing transition's links removed and the graph searched again.
+//! The unplanned transitions of the best sequence are planned together (`motion_batch` at most):
+//! each goes between two fixed configurations, so they are independent, and the plan is the one
+//! planning them one by one gives.
 use std::collections::HashMap;
 use std::sync::Arc;
 use std::time::{Duration, Instant};
 
 use fhrc_core::graph::{
-    Candidate, ContactKeys, PlannedSequence, StableTable, TransitionLoopError,
-    plan_with_transitions,
+    Candidate, ContactKeys, PlannedSequence, StableTable, TransitionNeed, next_transitions,
 };
 use fhrc_core::regrasp::{ContactTransitionScene, TransitionMotion};
 use fhrc_core::robot::collision::Environment;
 use fhrc_msgs::srv::PlanTaskResponse as Response;
 use fhrc_ros::names;
-use fhrc_ros::service::{CallOptions, call};
+use fhrc_ros::service::{CallOptions, workers_or_cores};
 
 use super::{PlanRun, unavailable};
 use crate::motions::{neutral_before, regrasp_outcome, regrasp_request, uses_regrasp_service};
@@ -47,13 +49,15 @@ impl PlanRun<'_> {
             self.planning
                 .min_changes_graph(problem.input, problem.table, problem.keys)?;
         let scene = self.motion_scene(problem).await?;
+        let workers = workers_or_cores(settings.motion_batch).min(self.endpoints.regrasp.len());
         let (mut motions, mut spent) = (Motions::new(), 0.0);
         loop {
-            let pair = match next_pair(&mut graph, problem, &motions, settings.max_searches)? {
+            let pairs = match next_pairs(&mut graph, problem, &motions, settings.max_searches)? {
                 Next::Done(planned) => return Ok((planned, spent)),
-                Next::Plan(pair) => pair,
+                Next::Plan(pairs) => pairs,
             };
-            if motions.len() >= settings.max_transitions {
+            let room = settings.max_transitions.saturating_sub(motions.len());
+            if room == 0 {
                 return Err((
                     Response::ERROR_NO_TRANSITION,
                     format!(
@@ -62,10 +66,19 @@ impl PlanRun<'_> {
                     ),
                 ));
             }
+            let batch = &pairs[..pairs.len().min(workers.max(1)).min(room)];
             let clock = Instant::now();
-            let motion = self.plan_pair(problem, &scene, pair, motions.len()).await?;
+            let planned = futures::future::join_all(
+                batch
+                    .iter()
+                    .enumerate()
+                    .map(|(k, &pair)| self.plan_pair(problem, &scene, pair, (k, batch.len()))),
+            )
+            .await;
             spent += clock.elapsed().as_secs_f64();
-            motions.insert(pair, motion);
+            for (&pair, motion) in batch.iter().zip(planned) {
+                motions.insert(pair, motion?);
+            }
         }
     }
 
@@ -78,13 +91,15 @@ impl PlanRun<'_> {
             .await
     }
 
-    /// The motion of one transition (`None`: infeasible), from the regrasp service or in-process.
+    /// The motion of one transition (`None`: infeasible), from the regrasp service (on client
+    /// `slot` of the `batch` sent together) or in-process. Its seed is the request's and the
+    /// pair's, so its outcome does not depend on what else is planned with it.
     async fn plan_pair(
         &self,
         problem: &MotionProblem<'_>,
         scene: &Arc<ContactTransitionScene>,
         (a, b): (usize, usize),
-        count: usize,
+        (slot, batch): (usize, usize),
     ) -> Result<Option<TransitionMotion>, Failure> {
         let to = problem.all[b].clone();
         let from = if Some(a) == problem.entry {
@@ -92,14 +107,16 @@ impl PlanRun<'_> {
         } else {
             problem.all[a].clone()
         };
-        let seed = problem.input.seed ^ (0x6d6f_7469_6f6e + count as u64);
+        let seed = transition_seed(problem.input.seed, (a, b));
         self.progress(
             "motions",
             0.75,
             &format!("planning the motion {} -> {}", from.id, to.id),
         );
         if uses_regrasp_service(&from, &to) {
-            return self.regrasp(problem.input, (&from, &to), seed).await;
+            return self
+                .regrasp(problem.input, (&from, &to), seed, (slot, batch))
+                .await;
         }
         let scene = Arc::clone(scene);
         let planned = self
@@ -121,15 +138,18 @@ impl PlanRun<'_> {
         input: &PlanInput,
         pair: (&Candidate, &Candidate),
         seed: u64,
+        (slot, batch): (usize, usize),
     ) -> Result<Option<TransitionMotion>, Failure> {
         let timeout = self.planning.settings.regrasp_timeout;
         let request = regrasp_request(input, pair, self.planning.arms(), timeout, seed);
+        // The regrasp planner may answer the batch one at a time (its `workers`).
         let options = CallOptions {
-            attempt_timeout: Duration::from_secs_f64(timeout + 30.0),
+            attempt_timeout: Duration::from_secs_f64(timeout * batch as f64 + 30.0),
             attempts: 1,
             ..CallOptions::default()
         };
-        let reply = call(self.node, &self.endpoints.regrasp, request, options)
+        let reply = self.endpoints.regrasp[slot]
+            .call(self.node, request, options)
             .await
             .map_err(|e| unavailable(names::PLAN_REGRASP, "regrasp_planner", &e))?;
         if reply.error_code != 0 {
@@ -142,47 +162,57 @@ impl PlanRun<'_> {
     }
 }
 
-enum Next {
-    Done(Planned<PlannedTransition>),
-    Plan((usize, usize)),
+/// The seed of the transition `from -> to` (indices into the keys) of a request seeded `seed`.
+fn transition_seed(seed: u64, (from, to): (usize, usize)) -> u64 {
+    seed ^ 0x6d6f_7469_6f6e ^ ((from as u64) << 32) ^ (to as u64).rotate_left(16)
 }
 
-/// Runs the transition loop over the motions planned so far: the finished sequence, or the next
-/// transition it needs. A known failure removes its links (inside the loop for the transitions
-/// between steps, here for the neutral start's first one).
-fn next_pair(
+enum Next {
+    Done(Planned<PlannedTransition>),
+    Plan(Vec<(usize, usize)>),
+}
+
+/// Runs the transition loop over the motions planned so far: the finished sequence, or every
+/// transition its best sequence still needs (the neutral start's first). A known failure removes
+/// its links (in `next_transitions` for the transitions between steps, here for the neutral
+/// start's first one).
+fn next_pairs(
     graph: &mut fhrc_core::graph::OperationGraph,
     problem: &MotionProblem<'_>,
     motions: &Motions,
     max_searches: usize,
 ) -> Result<Next, Failure> {
     loop {
-        let mut missing = None;
-        let result = plan_with_transitions(graph, problem.keys, max_searches, |a, b| match motions
-            .get(&(a, b))
-        {
-            Some(m) => Ok(m.clone()),
-            None => {
-                missing = Some((a, b));
-                Err(())
+        let need = next_transitions(graph, problem.keys, max_searches, |a, b| {
+            motions.get(&(a, b)).cloned()
+        })
+        .map_err(|e| graph_error(&e))?;
+        let (first, mut pairs) = match &need {
+            TransitionNeed::Planned(planned) => (planned.sequence.steps[0].candidate, Vec::new()),
+            TransitionNeed::Unplanned { sequence, pairs } => {
+                (sequence.steps[0].candidate, pairs.clone())
             }
+        };
+        let entry_motion = match problem.entry {
+            None => None,
+            Some(entry) => match motions.get(&(entry, first)) {
+                None => {
+                    pairs.insert(0, (entry, first));
+                    None
+                }
+                Some(Some(m)) => Some(m.clone()),
+                Some(None) => {
+                    graph.remove_transition(None, first, problem.keys);
+                    continue;
+                }
+            },
+        };
+        return Ok(match need {
+            TransitionNeed::Planned(planned) if pairs.is_empty() => {
+                Next::Done(done(planned, entry_motion))
+            }
+            _ => Next::Plan(pairs),
         });
-        let planned = match result {
-            Ok(planned) => planned,
-            Err(TransitionLoopError::Transition(())) => {
-                return Ok(Next::Plan(missing.expect("the missing transition")));
-            }
-            Err(TransitionLoopError::Graph(e)) => return Err(graph_error(&e)),
-        };
-        let Some(entry) = problem.entry else {
-            return Ok(Next::Done(done(planned, None)));
-        };
-        let first = planned.sequence.steps[0].candidate;
-        match motions.get(&(entry, first)) {
-            None => return Ok(Next::Plan((entry, first))),
-            Some(Some(m)) => return Ok(Next::Done(done(planned, Some(m.clone())))),
-            Some(None) => drop(graph.remove_transition(None, first, problem.keys)),
-        }
     }
 }
 
