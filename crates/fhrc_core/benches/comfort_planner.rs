@@ -1,7 +1,8 @@
 //! The comfort planner's time per operation (thesis §7.4.2; issue target: at most 100 ms per
 //! operation on the development machine, thesis 9.4 s) on table 7.1's 16 cuts on a circle and 9
-//! drillings on a grid, single-threaded, each operation planned over its grasp options as
-//! `fhrc experiment comfort` plans it. The baseline in the same run is the same planner with
+//! drillings on a grid, on every core (each search finds its starts in parallel rounds and climbs
+//! them in parallel), each operation planned over its grasp options as `fhrc experiment comfort`
+//! plans it. The baseline in the same run is the same planner with
 //! every candidate checked fully (collisions and the stability LP) before its comfort is compared.
 //! Prints a table: ms per operation for both, their ratio, and the mean comfort reached.
 
@@ -62,7 +63,7 @@ fn main() {
         },
         ..settings.clone()
     };
-    println!("Comfort planner, ms per operation (target <= 100 ms; thesis 9.4 s), single thread");
+    println!("Comfort planner, ms per operation (target <= 100 ms; thesis 9.4 s), on every core");
     println!(
         "{:<9} {:>14} {:>14} {:>8} {:>13} {:>13} {:>9}",
         "family", "cheap first", "all checks", "ratio", "comfort", "comfort base", "answered"

@@ -5,7 +5,8 @@
 //! The thesis solved Eq. 7.1 with SLSQP. Its constraints here are not smooth (inverse kinematics
 //! succeeds or not, the grasp is stable or not, things collide or not), so this is a multi-start
 //! derivative-free search: a (1+1) evolution strategy with the 1/5 success rule, run from feasible
-//! starts. Because the person chooses their best posture (Eq. 7.3), the maximum over the robot's
+//! starts (searched in parallel rounds and climbed in parallel, each attempt with its own generator
+//! drawn in order, so the answer does not depend on the thread count). Because the person chooses their best posture (Eq. 7.3), the maximum over the robot's
 //! choices of the maximum over the person's is one joint maximum; the search moves the person
 //! (where they stand, their arm, the tool's turn in the hand) and derives the object pose from the
 //! tool pose, then the robot's joints by inverse kinematics of its fixed grasps. Cheap terms come
@@ -13,8 +14,12 @@
 //! stability checks.
 
 use nalgebra::{Isometry3, Point3, UnitQuaternion, Vector3, Vector6};
-use rand::{Rng, RngExt};
+use std::sync::atomic::{AtomicUsize, Ordering};
+
+use rand::{Rng, RngExt, SeedableRng};
+use rand_chacha::ChaCha8Rng;
 use rand_distr::StandardNormal;
+use rayon::prelude::*;
 use serde::{Deserialize, Serialize};
 
 use super::error::{ComfortError, require_finite};
@@ -353,7 +358,7 @@ struct Search<'a> {
     symmetric: bool,
     load: ToolLoad,
     sides: Vec<(Side, Isometry3<f64>)>,
-    evaluations: std::cell::Cell<usize>,
+    evaluations: AtomicUsize,
     rejections: Rejections,
 }
 
@@ -361,20 +366,20 @@ struct Search<'a> {
 #[derive(Debug, Default)]
 struct Rejections {
     /// The person cannot reach the tool pose, or cannot apply the force there (`alpha > 1`).
-    person: std::cell::Cell<usize>,
+    person: AtomicUsize,
     /// An arm of the robot cannot reach its grasp.
-    robot_ik: std::cell::Cell<usize>,
+    robot_ik: AtomicUsize,
     /// The person comes closer than the clearance to the robot or the object.
-    clearance: std::cell::Cell<usize>,
+    clearance: AtomicUsize,
     /// The robot collides with itself or the object.
-    collision: std::cell::Cell<usize>,
+    collision: AtomicUsize,
     /// The grasp is not stable under the operation.
-    unstable: std::cell::Cell<usize>,
+    unstable: AtomicUsize,
 }
 
 impl Rejections {
-    fn count(cell: &std::cell::Cell<usize>) {
-        cell.set(cell.get() + 1);
+    fn count(cell: &AtomicUsize) {
+        cell.fetch_add(1, Ordering::Relaxed);
     }
 }
 
@@ -384,11 +389,11 @@ impl std::fmt::Display for Rejections {
             f,
             "dropped: {} person cannot reach or apply the force, {} robot cannot reach its grasps, \
              {} too close, {} collide, {} unstable",
-            self.person.get(),
-            self.robot_ik.get(),
-            self.clearance.get(),
-            self.collision.get(),
-            self.unstable.get()
+            self.person.load(Ordering::Relaxed),
+            self.robot_ik.load(Ordering::Relaxed),
+            self.clearance.load(Ordering::Relaxed),
+            self.collision.load(Ordering::Relaxed),
+            self.unstable.load(Ordering::Relaxed)
         )
     }
 }
@@ -425,7 +430,7 @@ impl<'a> Search<'a> {
                 tool_mass: tool.mass,
             },
             sides,
-            evaluations: std::cell::Cell::new(0),
+            evaluations: AtomicUsize::new(0),
             rejections: Rejections::default(),
         })
     }
@@ -458,7 +463,7 @@ impl<'a> Search<'a> {
         seeds: &[(Side, [f64; ARM_DOF])],
         rng: &mut impl Rng,
     ) -> Result<Option<Candidate>, ComfortError> {
-        self.evaluations.set(self.evaluations.get() + 1);
+        self.evaluations.fetch_add(1, Ordering::Relaxed);
         let (grip, tool) = self.tool_pose(&posture)?;
         let body = posture.body.isometry(self.floor());
         let hand = hand_wrench(&grip, &tool, &self.load);
@@ -610,12 +615,21 @@ impl<'a> Search<'a> {
         Ok(verdict)
     }
 
-    /// Multi-start evolution strategy (the comfort, muscular and peripersonal planners).
+    /// Multi-start evolution strategy (the comfort, muscular and peripersonal planners): the
+    /// starts are found in order, then climbed in parallel, each with its own generator seeded in
+    /// order from `rng` (the answer does not depend on the thread count).
     fn optimise(&self, rng: &mut impl Rng) -> Result<Candidate, ComfortError> {
-        let starts = self.starts(rng)?;
+        let starts: Vec<(Candidate, u64)> = self
+            .starts(rng)?
+            .into_iter()
+            .map(|start| (start, rng.random::<u64>()))
+            .collect();
+        let climbed: Vec<Candidate> = starts
+            .into_par_iter()
+            .map(|(start, seed)| self.climb(start, &mut ChaCha8Rng::seed_from_u64(seed)))
+            .collect::<Result<_, _>>()?;
         let mut best: Option<Candidate> = None;
-        for start in starts {
-            let found = self.climb(start, rng)?;
+        for found in climbed {
             if best.as_ref().is_none_or(|b| found.score > b.score) {
                 best = Some(found);
             }
@@ -670,22 +684,18 @@ impl<'a> Search<'a> {
         let seeds = self.start_seeds();
         let library = self.posture_library(rng)?;
         let wanted = 2 * self.settings.starts;
-        let mut starts = Vec::new();
-        for attempt in 0..self.settings.attempts {
-            if starts.len() >= wanted {
-                break;
+        let attempt = |attempt: usize, rng: &mut ChaCha8Rng| match (attempt, &self.query.start) {
+            (0, Some((pose, _))) => self.best_response_at(pose, &seeds, rng),
+            (a, Some(_)) if a % 4 == 1 => {
+                let pose = self.random_object_pose(rng);
+                self.best_response_at(&pose, &seeds, rng)
             }
-            let found = match (attempt, &self.query.start) {
-                (0, Some((pose, _))) => self.best_response_at(pose, &seeds, rng)?,
-                (a, Some(_)) if a % 4 == 1 => {
-                    let pose = self.random_object_pose(rng);
-                    self.best_response_at(&pose, &seeds, rng)?
-                }
-                _ => self.human_first(&library, &seeds, rng)?,
-            };
-            starts.extend(found);
+            _ => self.human_first(&library, &seeds, rng),
+        };
+        let mut starts = in_rounds(self.settings.attempts, wanted, rng, attempt)?;
+        if starts.is_empty() {
+            starts = self.arm_first_fallback(&seeds, rng)?;
         }
-        self.arm_first_fallback(&mut starts, &seeds, rng)?;
         if starts.is_empty() {
             return Err(self.infeasible());
         }
@@ -699,17 +709,12 @@ impl<'a> Search<'a> {
     /// pose from the robot's reachable space, where a turned object may be held).
     fn arm_first_fallback(
         &self,
-        starts: &mut Vec<Candidate>,
         seeds: &[(Side, [f64; ARM_DOF])],
         rng: &mut impl Rng,
-    ) -> Result<(), ComfortError> {
-        for _ in 0..self.settings.random_attempts {
-            if !starts.is_empty() {
-                break;
-            }
-            starts.extend(self.arm_first(seeds, rng)?);
-        }
-        Ok(())
+    ) -> Result<Vec<Candidate>, ComfortError> {
+        in_rounds(self.settings.random_attempts, 1, rng, |_, rng| {
+            self.arm_first(seeds, rng)
+        })
     }
 
     /// The arm postures of highest muscular comfort for this operation, best first, with the
@@ -943,7 +948,7 @@ impl<'a> Search<'a> {
             Rejections::count(&self.rejections.person);
         }
         for posture in postures {
-            self.evaluations.set(self.evaluations.get() + 1);
+            self.evaluations.fetch_add(1, Ordering::Relaxed);
             let (grip, tool_pose) = self.tool_pose(&posture)?;
             let body = posture.body.isometry(self.floor());
             let hand = hand_wrench(&grip, &tool_pose, &self.load);
@@ -1086,9 +1091,41 @@ impl<'a> Search<'a> {
             peripersonal,
             comfort: w.muscular * best.muscular.comfort + w.peripersonal * peripersonal,
             verdict,
-            evaluations: self.evaluations.get(),
+            evaluations: self.evaluations.load(Ordering::Relaxed),
         })
     }
+}
+
+/// Attempts [`Search::starts`] and its fallback make together, in parallel.
+pub const ATTEMPTS_PER_ROUND: usize = 16;
+
+/// Runs `attempt(i, rng)` for `i` in `0..attempts` in rounds of [`ATTEMPTS_PER_ROUND`] solved in
+/// parallel, each attempt with its own generator seeded in order from `rng` (the finds do not
+/// depend on the thread count), until at least `wanted` were found; the finds in attempt order.
+fn in_rounds(
+    attempts: usize,
+    wanted: usize,
+    rng: &mut impl Rng,
+    attempt: impl Fn(usize, &mut ChaCha8Rng) -> Result<Option<Candidate>, ComfortError> + Sync,
+) -> Result<Vec<Candidate>, ComfortError> {
+    let mut found = Vec::new();
+    let mut indices = 0..attempts;
+    while found.len() < wanted {
+        let round: Vec<(usize, u64)> = indices
+            .by_ref()
+            .take(ATTEMPTS_PER_ROUND)
+            .map(|i| (i, rng.random::<u64>()))
+            .collect();
+        if round.is_empty() {
+            break;
+        }
+        let finds: Vec<Option<Candidate>> = round
+            .into_par_iter()
+            .map(|(i, seed)| attempt(i, &mut ChaCha8Rng::seed_from_u64(seed)))
+            .collect::<Result<_, _>>()?;
+        found.extend(finds.into_iter().flatten());
+    }
+    Ok(found)
 }
 
 fn known_joints(joints: &[Option<[f64; ARM_DOF]>; 2]) -> Vec<(Side, [f64; ARM_DOF])> {

@@ -924,6 +924,45 @@ mod tests {
         }
     }
 
+    /// The starts are searched and climbed in parallel rounds, each attempt with its own generator
+    /// drawn in order: one thread and three give the same answer.
+    #[test]
+    fn the_comfort_plan_does_not_depend_on_the_number_of_threads() {
+        let settings = Settings {
+            operations: 1,
+            ..Settings::default()
+        };
+        let bench = Bench::new(&settings).unwrap();
+        let (object, operations) = family_operations(&settings, "cutting").unwrap();
+        let scene = bench.scene(&object).unwrap();
+        let options = bench
+            .grasp_options_for(&settings, &object, &operations)
+            .unwrap();
+        let q = query(
+            &operations[0],
+            &options[0][0],
+            settings.weights,
+            ComfortPlannerKind::Comfort,
+        )
+        .unwrap();
+        let plan_on = |threads| {
+            let pool = rayon::ThreadPoolBuilder::new()
+                .num_threads(threads)
+                .build()
+                .unwrap();
+            pool.install(|| {
+                let mut rng = ChaCha8Rng::seed_from_u64(5);
+                plan_comfort(&scene, &q, &settings.search, &mut rng).unwrap()
+            })
+        };
+        let one = plan_on(1);
+        let three = plan_on(3);
+        assert_eq!(one.object_pose, three.object_pose);
+        assert_eq!(one.human_joints, three.human_joints);
+        assert_eq!(one.comfort, three.comfort);
+        assert_eq!(one.evaluations, three.evaluations);
+    }
+
     /// Every cut of the circle and every drilling of the grid has a stable grasp option (seven of
     /// the sixteen cuts had none among opposite-edge grasps alone).
     #[test]
