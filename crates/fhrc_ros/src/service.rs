@@ -21,9 +21,10 @@ pub trait BlockingService<Req, Resp>: Send + Sync + 'static {
 }
 
 /// Serves `server` until SIGINT/SIGTERM, answering up to `workers` requests at once (at least
-/// one), each on a blocking thread so the node keeps spinning (discovery, further requests queue)
-/// while it computes. A reply goes out as soon as its request is answered, in any order (each
-/// carries its request's id).
+/// one), each on a blocking thread so the node keeps spinning (discovery, further requests) while
+/// it computes. Requests are read as they arrive and queued here, not left in the reader (whose
+/// history keeps only the last few), and answered in arrival order; a reply goes out as soon as its
+/// request is answered (each carries its request's id).
 pub async fn serve_blocking<Req, Resp, S>(
     server: &Server<Req, Resp>,
     service: &Arc<S>,
@@ -39,16 +40,20 @@ pub async fn serve_blocking<Req, Resp, S>(
     tokio::pin!(shutdown);
     let requests = server.receive_request_stream();
     tokio::pin!(requests);
+    let mut queue = std::collections::VecDeque::new();
     let mut in_flight = futures::stream::FuturesUnordered::new();
     loop {
+        while in_flight.len() < workers.max(1)
+            && let Some((id, request)) = queue.pop_front()
+        {
+            let worker = Arc::clone(service);
+            let answer = tokio::task::spawn_blocking(move || worker.answer(&request));
+            in_flight.push(async move { (id, answer.await) });
+        }
         tokio::select! {
             () = &mut shutdown => return,
-            request = requests.next(), if in_flight.len() < workers.max(1) => match request {
-                Some(Ok((id, request))) => {
-                    let worker = Arc::clone(service);
-                    let answer = tokio::task::spawn_blocking(move || worker.answer(&request));
-                    in_flight.push(async move { (id, answer.await) });
-                }
+            request = requests.next() => match request {
+                Some(Ok(request)) => queue.push_back(request),
                 Some(Err(e)) => log.warn(&format!("dropped a request that could not be read: {e:?}")),
                 None => return,
             },
@@ -193,7 +198,8 @@ where
 /// A client whose calls wait the match grace ([`CallOptions::grace`]) only until one of them was
 /// answered: the first request after a match can be lost against some peers, later ones go to a
 /// matched server. A node that calls a service many times per request (the plan service's
-/// regrasps and stability chunks) saves the grace on every call but the first.
+/// regrasps and stability chunks) saves the grace on every call but the first. A call that fails
+/// (no server, no reply: the server may have restarted) re-arms the grace for the next one.
 pub struct MatchedClient<Req: Message, Resp: Message> {
     client: Client<Req, Resp>,
     answered: std::sync::atomic::AtomicBool,
@@ -237,10 +243,11 @@ where
         }
     }
 
-    /// Records that a call through [`Self::client`] was answered.
-    pub fn mark_answered(&self) {
+    /// Records whether a call through [`Self::client`] was answered (a failed one re-arms the
+    /// grace).
+    pub fn set_answered(&self, answered: bool) {
         self.answered
-            .store(true, std::sync::atomic::Ordering::Relaxed);
+            .store(answered, std::sync::atomic::Ordering::Relaxed);
     }
 
     /// [`call`] with the grace only until a call was answered.
@@ -251,9 +258,8 @@ where
         options: CallOptions,
     ) -> Result<Resp, CallError> {
         let reply = call(node, &self.client, request, self.options(options)).await;
-        if reply.is_ok() {
-            self.mark_answered();
-        }
+        self.answered
+            .store(reply.is_ok(), std::sync::atomic::Ordering::Relaxed);
         reply
     }
 }

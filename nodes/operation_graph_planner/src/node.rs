@@ -89,9 +89,9 @@ pub async fn run(args: &NodeArgs) -> Result<(), StartError> {
 fn create_endpoints(
     node: &mut Node,
     mapping: ros2_client::ServiceMapping,
-    motion_workers: usize,
+    motion_batch: usize,
 ) -> Result<Endpoints, StartError> {
-    let regrasp = (0..motion_workers.max(1))
+    let regrasp = (0..motion_batch.max(1))
         .map(|_| matched_client(node, mapping, names::PLAN_REGRASP))
         .collect::<Result<_, _>>()?;
     Ok(Endpoints {
@@ -604,9 +604,10 @@ impl<'a> PlanRun<'a> {
             DEFAULT_MAX_ENTRIES,
             stability.options(options),
         )
-        .await
-        .map_err(|e| unavailable(names::CHECK_STABILITY, "stability_service", &e))?;
-        stability.mark_answered();
+        .await;
+        stability.set_answered(reply.is_ok());
+        let reply =
+            reply.map_err(|e| unavailable(names::CHECK_STABILITY, "stability_service", &e))?;
         if reply.error_code != CheckStabilityResponse::ERROR_NONE {
             return Err((
                 Response::ERROR_INTERNAL,

@@ -42,9 +42,10 @@ pub struct Settings {
     pub max_transitions: usize,
     /// plan_motions: most transitions of the best sequence planned at once (in-air regrasps are
     /// sent together on as many `/fhrc/plan_regrasp` clients, and regrasp_planner answers its
-    /// `workers` of them at a time; contact transitions run on as many threads). Each transition
-    /// goes between two fixed configurations, so the plan does not depend on this; 0: one per
-    /// core.
+    /// `workers` of them at a time; contact transitions run on as many threads); 0: one per core.
+    /// Each transition goes between two fixed configurations with its own seed, so the plan does
+    /// not depend on this unless a regrasp's time budget binds; transitions planned ahead of a
+    /// failure count towards `max_transitions`.
     pub motion_batch: usize,
     /// plan_motions: the reply's trajectories carry a point every `reply_period` s and one at every
     /// gripper event (the plan is timed at 100 Hz; the follower interpolates).

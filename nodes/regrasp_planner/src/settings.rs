@@ -9,7 +9,8 @@ pub struct Settings {
     /// PlanRegrasp's defaults (attempts, k, motion planning, time budget).
     pub regrasp: RegraspSettings,
     /// Requests answered at once, each on its own thread (0: one per core): the plan service
-    /// sends the transitions of a sequence together (its `motion_workers`).
+    /// sends the transitions of a sequence together (its `motion_batch`); the others wait in
+    /// arrival order.
     pub workers: usize,
     /// The search's margin around the environment's boxes, m.
     pub padding: f64,

@@ -704,9 +704,10 @@ impl<'a> Search<'a> {
         Ok(starts)
     }
 
-    /// Without any start yet, up to `random_attempts` of the random planner's draws until one is
-    /// found, so that the optimisers answer wherever the random planner does (it draws the object
-    /// pose from the robot's reachable space, where a turned object may be held).
+    /// Without any start yet, up to `random_attempts` of the random planner's draws, in rounds of
+    /// [`ATTEMPTS_PER_ROUND`] until a round finds some (all of them are kept), so that the
+    /// optimisers answer wherever the random planner does (it draws the object pose from the
+    /// robot's reachable space, where a turned object may be held).
     fn arm_first_fallback(
         &self,
         seeds: &[(Side, [f64; ARM_DOF])],

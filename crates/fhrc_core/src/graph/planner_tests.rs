@@ -110,51 +110,75 @@ fn a_failing_transition_is_removed_and_the_graph_searched_again() {
     assert!(planned.removed_links >= 1);
 }
 
-type Pair = (usize, usize);
-
-/// Drives [`next_transitions`] as the plan service does: every unplanned transition of the best
-/// sequence is planned together by `feasible`, until the sequence is complete.
+/// Drives [`next_transitions`] as the plan service does: up to `batch` of the unplanned
+/// transitions of the best sequence are planned together by `feasible`, until it is complete.
 fn plan_in_batches(
     graph: &mut OperationGraph,
     keys: &ContactKeys,
+    batch: usize,
     feasible: impl Fn(usize, usize) -> bool,
-) -> (PlannedSequence<Pair>, Vec<Vec<Pair>>) {
+) -> Result<PlannedSequence<(usize, usize)>, GraphError> {
     let mut known = std::collections::HashMap::new();
-    let mut batches = Vec::new();
     loop {
-        match next_transitions(graph, keys, 10, |a, b| known.get(&(a, b)).cloned()).unwrap() {
-            TransitionNeed::Planned(planned) => return (planned, batches),
+        match next_transitions(graph, keys, 1000, |a, b| known.get(&(a, b)).cloned())? {
+            TransitionNeed::Planned(planned) => return Ok(planned),
             TransitionNeed::Unplanned { pairs, .. } => {
-                for &(a, b) in &pairs {
-                    known.insert((a, b), feasible(a, b).then_some((a, b)));
+                assert!(
+                    !pairs.is_empty(),
+                    "an unplanned sequence names what to plan"
+                );
+                for &(a, b) in pairs.iter().take(batch) {
+                    assert!(
+                        known
+                            .insert((a, b), feasible(a, b).then_some((a, b)))
+                            .is_none()
+                    );
                 }
-                batches.push(pairs);
             }
         }
     }
 }
 
-#[test]
-fn transitions_planned_in_batches_give_the_sequence_planned_one_by_one() {
-    // c0 covers 0-1, c1 1-3, c2 2-5, c3 4-5, c4 0-5 but shares nothing with the rest.
-    let cands = candidates(&[(1, 1), (1, 2), (3, 3), (3, 4), (5, 5)]);
-    let t = table(&["110000", "011100", "001111", "000011", "000000"]);
-    let keys = ContactKeys::new(&cands, None);
-    let build = || OperationGraph::build(&t, &keys, LinkWeight::GripperMoves, None).unwrap();
-    let failing_sets: [&[(usize, usize)]; 3] = [&[], &[(0, 2)], &[(0, 2), (1, 2)]];
-    for failing in failing_sets {
-        let feasible = |a, b| !failing.contains(&(a, b));
-        let mut one_by_one = build();
-        let sequential = plan_with_transitions(&mut one_by_one, &keys, 10, |a, b| {
+/// A table of `grasps.len()` candidates x 6 operations from `bits`, every operation held by at
+/// least one candidate.
+fn covered_table(candidates: usize, bits: &[bool]) -> StableTable {
+    let operations = 6;
+    let stable = (0..candidates * operations)
+        .map(|k| bits[k % bits.len()] || k / operations == (k % operations) % candidates)
+        .collect();
+    StableTable::new(candidates, operations, stable).unwrap()
+}
+
+proptest! {
+    /// Planning the transitions a sequence needs together, in batches of any size, gives the
+    /// sequence, the transitions and the removed links of planning them one by one.
+    #[test]
+    fn transitions_planned_in_batches_give_the_one_by_one_plan(
+        grasps in prop::collection::vec((1u8..=4, 1u8..=4), 3..8),
+        bits in prop::collection::vec(prop::bool::weighted(0.3), 48),
+        failing in prop::collection::vec(prop::bool::weighted(0.35), 64),
+        batch in 1usize..5,
+    ) {
+        let cands = candidates(&grasps);
+        let t = covered_table(cands.len(), &bits);
+        let keys = ContactKeys::new(&cands, None);
+        let build = || OperationGraph::build(&t, &keys, LinkWeight::GripperMoves, None).unwrap();
+        let feasible = |a: usize, b: usize| !failing[(a * 8 + b) % 64];
+        let one_by_one = plan_with_transitions(&mut build(), &keys, 1000, |a, b| {
             Ok::<_, ()>(feasible(a, b).then_some((a, b)))
-        })
-        .unwrap();
-        let (batched, batches) = plan_in_batches(&mut build(), &keys, feasible);
-        assert_eq!(batched.sequence, sequential.sequence, "failing {failing:?}");
-        assert_eq!(batched.transitions, sequential.transitions);
-        assert!(batches[0].len() >= sequential.transitions.len().min(1));
-        for (a, b) in batched.transitions {
-            assert!(feasible(a, b));
+        });
+        let batched = plan_in_batches(&mut build(), &keys, batch, feasible);
+        match (one_by_one, batched) {
+            (Ok(one), Ok(together)) => {
+                prop_assert_eq!(&together.sequence, &one.sequence);
+                prop_assert_eq!(&together.transitions, &one.transitions);
+                prop_assert_eq!(together.removed_links, one.removed_links);
+                prop_assert_eq!(together.from_start, one.from_start);
+            }
+            (Err(TransitionLoopError::Graph(one)), Err(together)) => {
+                prop_assert_eq!(together, one);
+            }
+            (one, together) => prop_assert!(false, "one by one {:?}, batched {:?}", one, together),
         }
     }
 }

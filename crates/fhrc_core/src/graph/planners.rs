@@ -256,11 +256,16 @@ pub enum TransitionNeed<T> {
 
 /// The outer loop of Algorithms 1 and 2 ([`plan_with_transitions`]) for a caller that plans
 /// transitions itself, several at once: searches the graph with the transitions planned so far
-/// (`known(from, to)`: `Some(Some(t))` feasible, `Some(None)` infeasible, `None` not planned),
-/// removing the links of every known failure on the way, and returns the sequence with all its
-/// transitions, or every transition of the best sequence still to plan. Transitions of one
-/// sequence are independent (each goes between two fixed configurations), so they can be planned
-/// together; a failure among them removes its links at the next call.
+/// (`known(from, to)`: `Some(Some(t))` feasible, `Some(None)` infeasible, `None` not planned) and
+/// returns the sequence with all its transitions, or every transition of the best sequence still
+/// to plan, in execution order and once each. Transitions of one sequence are independent (each
+/// goes between two fixed configurations), so they can be planned together.
+///
+/// A known failure removes its links only where [`plan_with_transitions`] would meet it: when every
+/// transition before it in the sequence is planned and feasible. So when each transition's outcome
+/// does not depend on when it is planned, calling this until `Planned`, planning any non-empty
+/// prefix of the pairs in between, gives exactly the sequence, transitions and removed links of
+/// [`plan_with_transitions`] (a property test).
 pub fn next_transitions<T: Clone>(
     graph: &mut OperationGraph,
     keys: &ContactKeys,
@@ -268,24 +273,32 @@ pub fn next_transitions<T: Clone>(
     known: impl Fn(usize, usize) -> Option<Option<T>>,
 ) -> Result<TransitionNeed<T>, GraphError> {
     let start = graph.start();
+    let unplanned_seen = std::cell::Cell::new(false);
     let planned = plan_with_transitions(graph, keys, max_searches, |from, to| {
-        Ok::<_, std::convert::Infallible>(match known(from, to) {
+        let outcome = known(from, to);
+        unplanned_seen.set(unplanned_seen.get() || outcome.is_none());
+        Ok::<_, std::convert::Infallible>(match outcome {
             Some(Some(t)) => Some(Some(t)),
-            Some(None) => None,
-            None => Some(None),
+            // Met only after every earlier transition is feasible: one by one would stop here.
+            Some(None) if !unplanned_seen.get() => None,
+            // Not planned, or a failure behind one that is not: decided at a later call.
+            _ => Some(None),
         })
     })
     .map_err(|e| match e {
         TransitionLoopError::Graph(e) => e,
         TransitionLoopError::Transition(never) => match never {},
     })?;
-    let pairs: Vec<(usize, usize)> = transition_pairs(&planned.sequence, keys, start)
+    let mut pairs: Vec<(usize, usize)> = Vec::new();
+    for (pair, transition) in transition_pairs(&planned.sequence, keys, start)
         .into_iter()
         .zip(&planned.transitions)
-        .filter(|(_, t)| t.is_none())
-        .map(|(pair, _)| pair)
-        .collect();
-    if !pairs.is_empty() {
+    {
+        if transition.is_none() && known(pair.0, pair.1).is_none() && !pairs.contains(&pair) {
+            pairs.push(pair);
+        }
+    }
+    if planned.transitions.iter().any(Option::is_none) {
         return Ok(TransitionNeed::Unplanned {
             sequence: planned.sequence,
             pairs,

@@ -348,3 +348,42 @@ fn regrasp_statistics() {
         );
     }
 }
+
+/// SampleIntersection draws its poses and IK seeds in order and solves each round in parallel:
+/// one thread and three find the same intersections of a light board's manifolds.
+#[test]
+fn sample_intersection_does_not_depend_on_the_number_of_threads() {
+    let scene = scene(0.05);
+    let mut rng = ChaCha8Rng::seed_from_u64(21);
+    let near = bimanual_state(&scene, None, &mut rng);
+    let grasp = crate::robot::BimanualGrasp {
+        left: near.left.unwrap(),
+        right: near.right.unwrap(),
+    };
+    let settings = IntersectionSettings {
+        samples: 5,
+        max_draws: 200,
+        ..IntersectionSettings::default()
+    };
+    let found_on = |threads| {
+        let pool = rayon::ThreadPoolBuilder::new()
+            .num_threads(threads)
+            .build()
+            .unwrap();
+        pool.install(|| {
+            let mut rng = ChaCha8Rng::seed_from_u64(4);
+            sample_intersection(&scene, &grasp, Side::Left, &near, &settings, None, &mut rng)
+        })
+    };
+    let one = found_on(1);
+    assert!(
+        one.len() > 1,
+        "a light board has intersections around its pose"
+    );
+    let three = found_on(3);
+    assert_eq!(one.len(), three.len());
+    for (a, b) in one.iter().zip(&three) {
+        assert_eq!(a.object_pose, b.object_pose);
+        assert_eq!(a.joints, b.joints);
+    }
+}

@@ -2,8 +2,10 @@
 //! `/fhrc/plan_regrasp` (in-air regrasps, chapter 5) or planned in-process (contact transitions on
 //! the environment, chapter 6), a failing transition's links removed and the graph searched again.
 //! The unplanned transitions of the best sequence are planned together (`motion_batch` at most):
-//! each goes between two fixed configurations, so they are independent, and the plan is the one
-//! planning them one by one gives.
+//! each goes between two fixed configurations with its own seed, so they are independent, and the
+//! plan is the one planning them one by one gives as long as no time budget binds (a regrasp
+//! sharing the cores with others may run out of its budget where it would succeed alone).
+//! Transitions planned ahead of a failure count towards `max_transitions`.
 use std::collections::HashMap;
 use std::sync::Arc;
 use std::time::{Duration, Instant};
@@ -173,9 +175,10 @@ enum Next {
 }
 
 /// Runs the transition loop over the motions planned so far: the finished sequence, or every
-/// transition its best sequence still needs (the neutral start's first). A known failure removes
-/// its links (in `next_transitions` for the transitions between steps, here for the neutral
-/// start's first one).
+/// transition its best sequence still needs. The neutral start's first transition comes last, as
+/// in the one-by-one loop: it is planned along with the others, but its failure removes the first
+/// step's links only once every transition between the steps is planned and feasible (in
+/// `next_transitions` for those).
 fn next_pairs(
     graph: &mut fhrc_core::graph::OperationGraph,
     problem: &MotionProblem<'_>,
@@ -187,32 +190,26 @@ fn next_pairs(
             motions.get(&(a, b)).cloned()
         })
         .map_err(|e| graph_error(&e))?;
-        let (first, mut pairs) = match &need {
-            TransitionNeed::Planned(planned) => (planned.sequence.steps[0].candidate, Vec::new()),
-            TransitionNeed::Unplanned { sequence, pairs } => {
-                (sequence.steps[0].candidate, pairs.clone())
+        let planned = match need {
+            TransitionNeed::Unplanned {
+                sequence,
+                mut pairs,
+            } => {
+                let entry = problem.entry.map(|e| (e, sequence.steps[0].candidate));
+                pairs.extend(entry.filter(|pair| !motions.contains_key(pair)));
+                return Ok(Next::Plan(pairs));
             }
+            TransitionNeed::Planned(planned) => planned,
         };
-        let entry_motion = match problem.entry {
-            None => None,
-            Some(entry) => match motions.get(&(entry, first)) {
-                None => {
-                    pairs.insert(0, (entry, first));
-                    None
-                }
-                Some(Some(m)) => Some(m.clone()),
-                Some(None) => {
-                    graph.remove_transition(None, first, problem.keys);
-                    continue;
-                }
-            },
+        let Some(entry) = problem.entry else {
+            return Ok(Next::Done(done(planned, None)));
         };
-        return Ok(match need {
-            TransitionNeed::Planned(planned) if pairs.is_empty() => {
-                Next::Done(done(planned, entry_motion))
-            }
-            _ => Next::Plan(pairs),
-        });
+        let first = planned.sequence.steps[0].candidate;
+        match motions.get(&(entry, first)) {
+            None => return Ok(Next::Plan(vec![(entry, first)])),
+            Some(Some(m)) => return Ok(Next::Done(done(planned, Some(m.clone())))),
+            Some(None) => drop(graph.remove_transition(None, first, problem.keys)),
+        }
     }
 }
 
