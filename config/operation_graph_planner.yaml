@@ -5,7 +5,7 @@ random_max_samples: 10000         # random planner: most draws per operation
 max_searches: 50                  # Algorithms 1 and 2: graph searches after failed transitions
 timeout: 120.0                    # s, default time limit of a request
 discovery_timeout: 5.0            # s, wait for a service the planner calls
-motion_batch: 8                   # plan_motions: most transitions of the best sequence planned at once (0: one per core)
+motion_batch: 0                   # plan_motions: most transitions of the best sequence planned at once (0: one per core, as regrasp_planner's workers)
 grasp_candidates:                 # chapter 5: grasps on the board's edges, board held in the air
   count: 1000                     # default sample_count
   attempts_per_candidate: 40

@@ -42,7 +42,10 @@ pub struct Settings {
     pub max_transitions: usize,
     /// plan_motions: most transitions of the best sequence planned at once (in-air regrasps are
     /// sent together on as many `/fhrc/plan_regrasp` clients, and regrasp_planner answers its
-    /// `workers` of them at a time; contact transitions run on as many threads); 0: one per core.
+    /// `workers` of them at a time; contact transitions run on as many threads); 0 (default): one
+    /// per core, as regrasp_planner's default `workers`, so that a request that times out leaves at
+    /// most one regrasp per core running on the server (8 is 1.05x faster on the in-air circular
+    /// cut, launch_scripts/bench_plan_motions, but may leave more).
     /// Each transition goes between two fixed configurations with its own seed, so the plan does
     /// not depend on this unless a regrasp's time budget binds; transitions planned ahead of a
     /// failure count towards `max_transitions`.
@@ -82,7 +85,7 @@ impl Default for Settings {
             contact_transitions: ContactTransitionSettings::default(),
             regrasp_timeout: 10.0,
             max_transitions: 60,
-            motion_batch: 8,
+            motion_batch: 0,
             reply_period: 0.1,
             max_reply_period: 0.4,
             max_reply_bytes: DEFAULT_MAX_REPLY_BYTES,
