@@ -59,29 +59,31 @@ impl PlanRun<'_> {
                 Next::Plan(pairs) => pairs,
             };
             let room = settings.max_transitions.saturating_sub(motions.len());
-            if room == 0 {
-                return Err((
-                    Response::ERROR_NO_TRANSITION,
-                    format!(
-                        "no executable sequence after planning {} transitions (max_transitions)",
-                        motions.len()
-                    ),
-                ));
-            }
             let batch = &pairs[..pairs.len().min(workers.max(1)).min(room)];
+            if batch.is_empty() {
+                return Err(out_of_transitions(motions.len(), pairs.len()));
+            }
             let clock = Instant::now();
-            let planned = futures::future::join_all(
-                batch
-                    .iter()
-                    .enumerate()
-                    .map(|(k, &pair)| self.plan_pair(problem, &scene, pair, (k, batch.len()))),
-            )
-            .await;
+            let planned = self.plan_batch(problem, &scene, batch).await;
             spent += clock.elapsed().as_secs_f64();
             for (&pair, motion) in batch.iter().zip(planned) {
                 motions.insert(pair, motion?);
             }
         }
+    }
+
+    /// The motions of `batch`'s transitions, planned at once (one regrasp client each).
+    async fn plan_batch(
+        &self,
+        problem: &MotionProblem<'_>,
+        scene: &Arc<ContactTransitionScene>,
+        batch: &[(usize, usize)],
+    ) -> Vec<Result<Option<TransitionMotion>, Failure>> {
+        let motions = batch
+            .iter()
+            .enumerate()
+            .map(|(k, &pair)| self.plan_pair(problem, scene, pair, (k, batch.len())));
+        futures::future::join_all(motions).await
     }
 
     async fn motion_scene(
@@ -162,6 +164,21 @@ impl PlanRun<'_> {
         }
         regrasp_outcome(&reply)
     }
+}
+
+/// The error when `max_transitions` (`planned` so far) leaves no room for the next transitions
+/// (`wanted`: none means the loop named nothing to plan, which it never should).
+fn out_of_transitions(planned: usize, wanted: usize) -> Failure {
+    if wanted == 0 {
+        return (
+            Response::ERROR_INTERNAL,
+            "the transition loop named no transition to plan".into(),
+        );
+    }
+    (
+        Response::ERROR_NO_TRANSITION,
+        format!("no executable sequence after planning {planned} transitions (max_transitions)"),
+    )
 }
 
 /// The seed of the transition `from -> to` (indices into the keys) of a request seeded `seed`.
