@@ -14,3 +14,17 @@ pub mod regrasp;
 pub mod robot;
 pub mod stability;
 pub mod task;
+
+/// Test helpers shared by the unit tests.
+#[cfg(test)]
+pub(crate) mod test_support {
+    /// `f` run on a pool of `threads` rayon threads: the parallel searches (candidates,
+    /// SampleIntersection, the comfort planner) must give the same answer on any number.
+    pub(crate) fn on_threads<R: Send>(threads: usize, f: impl FnOnce() -> R + Send) -> R {
+        rayon::ThreadPoolBuilder::new()
+            .num_threads(threads)
+            .build()
+            .expect("a rayon pool")
+            .install(f)
+    }
+}

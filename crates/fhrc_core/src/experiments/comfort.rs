@@ -946,11 +946,7 @@ mod tests {
         )
         .unwrap();
         let plan_on = |threads| {
-            let pool = rayon::ThreadPoolBuilder::new()
-                .num_threads(threads)
-                .build()
-                .unwrap();
-            pool.install(|| {
+            crate::test_support::on_threads(threads, || {
                 let mut rng = ChaCha8Rng::seed_from_u64(5);
                 plan_comfort(&scene, &q, &settings.search, &mut rng).unwrap()
             })

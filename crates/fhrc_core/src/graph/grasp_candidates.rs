@@ -325,11 +325,7 @@ mod tests {
         };
         settings.sampling.mode = GraspMode::Bimanual;
         let environment = CollisionFilter::empty_environment();
-        let pool = rayon::ThreadPoolBuilder::new()
-            .num_threads(threads)
-            .build()
-            .unwrap();
-        pool.install(|| {
+        crate::test_support::on_threads(threads, || {
             let mut rng = ChaCha8Rng::seed_from_u64(3);
             grasp_candidates(&model, &allowed, &environment, &settings, &mut rng).unwrap()
         })

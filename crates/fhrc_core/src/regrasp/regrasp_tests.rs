@@ -366,11 +366,7 @@ fn sample_intersection_does_not_depend_on_the_number_of_threads() {
         ..IntersectionSettings::default()
     };
     let found_on = |threads| {
-        let pool = rayon::ThreadPoolBuilder::new()
-            .num_threads(threads)
-            .build()
-            .unwrap();
-        pool.install(|| {
+        crate::test_support::on_threads(threads, || {
             let mut rng = ChaCha8Rng::seed_from_u64(4);
             sample_intersection(&scene, &grasp, Side::Left, &near, &settings, None, &mut rng)
         })
