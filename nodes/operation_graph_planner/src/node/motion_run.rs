@@ -17,7 +17,7 @@ use fhrc_core::regrasp::{ContactTransitionScene, TransitionMotion};
 use fhrc_core::robot::collision::Environment;
 use fhrc_msgs::srv::PlanTaskResponse as Response;
 use fhrc_ros::names;
-use fhrc_ros::service::{CallOptions, workers_or_cores};
+use fhrc_ros::service::CallOptions;
 
 use super::{PlanRun, unavailable};
 use crate::motions::{neutral_before, regrasp_outcome, regrasp_request, uses_regrasp_service};
@@ -51,7 +51,8 @@ impl PlanRun<'_> {
             self.planning
                 .min_changes_graph(problem.input, problem.table, problem.keys)?;
         let scene = self.motion_scene(problem).await?;
-        let workers = workers_or_cores(settings.motion_batch).min(self.endpoints.regrasp.len());
+        // One regrasp client per transition planned at once (`motion_batch`, made at start-up).
+        let workers = self.endpoints.regrasp.len();
         let (mut motions, mut spent) = (Motions::new(), 0.0);
         loop {
             let pairs = match next_pairs(&mut graph, problem, &motions, settings.max_searches)? {
@@ -59,7 +60,7 @@ impl PlanRun<'_> {
                 Next::Plan(pairs) => pairs,
             };
             let room = settings.max_transitions.saturating_sub(motions.len());
-            let batch = &pairs[..pairs.len().min(workers.max(1)).min(room)];
+            let batch = &pairs[..pairs.len().min(workers).min(room)];
             if batch.is_empty() {
                 return Err(out_of_transitions(motions.len(), pairs.len()));
             }
