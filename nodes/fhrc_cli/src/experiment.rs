@@ -56,11 +56,14 @@ pub struct PlanningTimeArgs {
     #[arg(long, value_delimiter = ',', default_values_t = [planning_time::HEAVY_MASS, planning_time::LIGHT_MASS])]
     masses: Vec<f64>,
     /// Time budget of each regrasp, s.
-    #[arg(long, default_value_t = 5.0)]
+    #[arg(long, default_value_t = 10.0)]
     regrasp_budget: f64,
     /// Time budget of all the regrasps of one task, s (then it counts as not planned).
-    #[arg(long, default_value_t = 10.0)]
+    #[arg(long, default_value_t = 120.0)]
     task_budget: f64,
+    /// Operation-graph searches per task at most (each failed transition removes its links).
+    #[arg(long, default_value_t = 50)]
+    max_searches: usize,
 }
 
 /// Options of `motion-peer`.
@@ -267,6 +270,7 @@ fn planning_time_table(args: &PlanningTimeArgs) -> Result<ExitCode, String> {
     settings.candidates.count = args.samples;
     settings.regrasp.time_budget = args.regrasp_budget;
     settings.task_budget = args.task_budget;
+    settings.max_searches = args.max_searches;
     if args.masses.len() != 2 {
         return Err("--masses: give two, heavy then light (kg)".into());
     }

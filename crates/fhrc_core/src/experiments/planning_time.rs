@@ -104,12 +104,14 @@ pub struct Settings {
     /// The grasp candidates per task (default 1200, the board turned to pi/2 and 0 about base z).
     pub candidates: GraspCandidateSettings,
     /// Operation-graph searches at most (Algorithm 1: each failed transition removes its links;
-    /// default 10).
+    /// default 50, as the plan service's `max_searches`: a heavy random-puncturing task meets
+    /// 10 to 30 failed transitions before a sequence whose every transition is planned).
     pub max_searches: usize,
-    /// PlanRegrasp for each transition (default: the core's, with a 5 s budget per regrasp).
+    /// PlanRegrasp for each transition (default: the core's, with a 10 s budget per regrasp).
     pub regrasp: RegraspSettings,
-    /// Time for all the regrasps of one task, s (default 10): when it runs out the task counts
-    /// as not planned (each regrasp's budget is cut to what is left).
+    /// Time for all the regrasps of one task, s (default 120, the plan service's default time
+    /// limit; the thesis spent 80 to 310 s per heavy task): when it runs out the task counts as
+    /// not planned (each regrasp's budget is cut to what is left).
     pub task_budget: f64,
     /// The grip wrench limits (default: the thesis' Baxter limits).
     pub limits: GripLimits,
@@ -138,12 +140,12 @@ impl Default for Settings {
                 object_yaws: vec![std::f64::consts::FRAC_PI_2, 0.0],
                 ..GraspCandidateSettings::default()
             },
-            max_searches: 10,
+            max_searches: 50,
             regrasp: RegraspSettings {
-                time_budget: 5.0,
+                time_budget: 10.0,
                 ..RegraspSettings::default()
             },
-            task_budget: 10.0,
+            task_budget: 120.0,
             limits: GripLimits::thesis(),
             options: CheckOptions::default(),
         }
@@ -525,6 +527,8 @@ mod tests {
         };
         settings.candidates.count = 80;
         settings.regrasp.time_budget = 3.0;
+        settings.task_budget = 10.0;
+        settings.max_searches = 10;
         settings
     }
 
