@@ -110,7 +110,7 @@ pub struct Settings {
     /// PlanRegrasp for each transition (default: the core's, with a 10 s budget per regrasp).
     pub regrasp: RegraspSettings,
     /// Time for all the regrasps of one task, s (default 120, the plan service's default time
-    /// limit; the thesis spent 80 to 310 s per heavy task): when it runs out the task counts as
+    /// limit; the thesis spent 86 to 314 s per heavy task): when it runs out the task counts as
     /// not planned (each regrasp's budget is cut to what is left).
     pub task_budget: f64,
     /// The grip wrench limits (default: the thesis' Baxter limits).
