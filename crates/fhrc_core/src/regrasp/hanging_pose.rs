@@ -26,10 +26,6 @@ const NEAREST_OF: usize = 8;
 /// Directions drawn at most by one [`HangingLoad::sample_down`] (each is a handful of flops).
 const MAX_DIRECTION_DRAWS: usize = 64;
 
-/// Bisection steps from a direction within the limits back towards gravity's direction now: the
-/// edge of the limits to 2^-12 of the arc (under 0.05° for a turn of 180°).
-const BOUNDARY_BISECTIONS: usize = 12;
-
 /// The grip wrench of a sampled direction stays within this fraction of the grip limits, so that
 /// the joints' small IK and pose errors do not push it over.
 const LIMIT_MARGIN: f64 = 0.9;
@@ -108,15 +104,12 @@ impl HangingLoad {
             .find(|d| self.within_limits(d, LIMIT_MARGIN))
     }
 
-    /// Of [`NEAREST_OF`] directions from [`sample_down`](Self::sample_down), each moved back along
-    /// the great circle towards `now` (gravity's direction now, gripper frame) to the edge of the
-    /// grip limits ([`towards_limit`](Self::towards_limit)), the one nearest to `now`: the hanging
-    /// pose the object reaches by the least turn, which the arms reach most often (a level 0.2 kg
-    /// board held at the middle of an edge tilts about 35°, just past the pitch limit; held off
-    /// the middle, the limit about the fingers' axis asks for more).
+    /// Of [`NEAREST_OF`] directions from [`sample_down`](Self::sample_down), the one nearest to
+    /// `now` (gravity's direction now, gripper frame): the hanging pose the object reaches by
+    /// the least turn, which the arms reach most often.
     ///
     /// # Complexity
-    /// At most [`NEAREST_OF`] x ([`MAX_DIRECTION_DRAWS`] + [`BOUNDARY_BISECTIONS`]) O(1) steps.
+    /// At most [`NEAREST_OF`] x [`MAX_DIRECTION_DRAWS`] draws of O(1).
     pub fn nearest_down(
         &self,
         below: bool,
@@ -125,32 +118,7 @@ impl HangingLoad {
     ) -> Option<Vector3<f64>> {
         (0..NEAREST_OF)
             .filter_map(|_| self.sample_down(below, rng))
-            .map(|d| self.towards_limit(&d, now))
             .max_by(|a, b| a.dot(now).total_cmp(&b.dot(now)))
-    }
-
-    /// The direction on the great circle from `within` (inside [`LIMIT_MARGIN`] of the limits)
-    /// to `now` that is still inside and next to the limits' edge, found by bisection (inside
-    /// after every step; an arc that leaves and re-enters the set gives an edge point, not always
-    /// the nearest); `now` itself when it is inside, `within` when the two are opposite.
-    fn towards_limit(&self, within: &Vector3<f64>, now: &Vector3<f64>) -> Vector3<f64> {
-        if self.within_limits(now, LIMIT_MARGIN) {
-            return *now;
-        }
-        let (mut inside, mut outside) = (0.0, 1.0);
-        let (from, to) = (Unit::new_normalize(*within), Unit::new_normalize(*now));
-        let along = |t: f64| from.try_slerp(&to, t, 1e-9).map(Unit::into_inner);
-        if along(0.5).is_none() {
-            return *within;
-        }
-        for _ in 0..BOUNDARY_BISECTIONS {
-            let t = 0.5 * (inside + outside);
-            match along(t) {
-                Some(d) if self.within_limits(&d, LIMIT_MARGIN) => inside = t,
-                _ => outside = t,
-            }
-        }
-        along(inside).unwrap_or(*within)
     }
 }
 
@@ -293,30 +261,6 @@ mod tests {
         assert!(heavy < light, "{heavy} vs {light}");
         // asin(0.9 x 0.5 / (0.5 x 9.81 x 0.28)) = 19°.
         assert!(heavy < 0.35, "{heavy}");
-    }
-
-    #[test]
-    fn a_level_board_held_mid_edge_tilts_just_past_the_pitch_limit() {
-        // Level: gravity along the plates' normal (gripper y). The pitch torque about the edge
-        // (x) is 0.2 x 9.81 x 0.28 |d_y| <= 0.9 x 0.5 N m, so |d_y| <= 0.82: 35° from level.
-        let mut rng = ChaCha8Rng::seed_from_u64(4);
-        let load = HangingLoad::new(&edge_grasp(0.0), &board(0.2));
-        let now = Vector3::y();
-        for _ in 0..20 {
-            let down = load.nearest_down(true, &now, &mut rng).unwrap();
-            assert!(load.within_limits(&down, LIMIT_MARGIN), "{down}");
-            let tilt = down.angle(&now).to_degrees();
-            assert!((34.0..38.0).contains(&tilt), "{tilt}°");
-        }
-    }
-
-    #[test]
-    fn a_direction_already_within_the_limits_is_kept() {
-        let load = HangingLoad::new(&edge_grasp(0.0), &board(0.2));
-        let inside = Vector3::z();
-        assert_eq!(load.towards_limit(&inside, &inside), inside);
-        let near = Vector3::new(0.0, 0.5, 1.0).normalize();
-        assert_eq!(load.towards_limit(&inside, &near), near);
     }
 
     #[test]
