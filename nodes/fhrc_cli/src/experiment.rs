@@ -56,13 +56,13 @@ pub struct PlanningTimeArgs {
     #[arg(long, value_delimiter = ',', default_values_t = [planning_time::HEAVY_MASS, planning_time::LIGHT_MASS])]
     masses: Vec<f64>,
     /// Time budget of each regrasp, s.
-    #[arg(long, default_value_t = 10.0)]
+    #[arg(long, default_value_t = planning_time::REGRASP_BUDGET)]
     regrasp_budget: f64,
     /// Time budget of all the regrasps of one task, s (then it counts as not planned).
-    #[arg(long, default_value_t = 120.0)]
+    #[arg(long, default_value_t = planning_time::TASK_BUDGET)]
     task_budget: f64,
     /// Operation-graph searches per task at most (each failed transition removes its links).
-    #[arg(long, default_value_t = 50)]
+    #[arg(long, default_value_t = planning_time::MAX_SEARCHES)]
     max_searches: usize,
 }
 

@@ -47,6 +47,18 @@ pub const HEAVY_MASS: f64 = 0.2;
 /// The light board's mass, kg: one gripper holds it at any grasp.
 pub const LIGHT_MASS: f64 = 0.05;
 
+/// Operation-graph searches per task at most by default, as the plan service's `max_searches`: a
+/// heavy random-puncturing task meets up to about 40 failed transitions (11 to 39 on the planned
+/// tasks of 5) before a sequence whose every transition is planned.
+pub const MAX_SEARCHES: usize = 50;
+
+/// The default time budget of one regrasp, s (regrasp_planner's default).
+pub const REGRASP_BUDGET: f64 = 10.0;
+
+/// The default time for all the regrasps of one task, s: the plan service's default time limit
+/// (the thesis spent 86 to 314 s per heavy task, table 5.2's sums).
+pub const TASK_BUDGET: f64 = 120.0;
+
 /// Table 5.2's numbers for one family and object weight, s: mean (standard deviation).
 #[derive(Debug, Clone, Copy, PartialEq, Serialize, Deserialize)]
 pub struct ThesisTimes {
@@ -104,14 +116,12 @@ pub struct Settings {
     /// The grasp candidates per task (default 1200, the board turned to pi/2 and 0 about base z).
     pub candidates: GraspCandidateSettings,
     /// Operation-graph searches at most (Algorithm 1: each failed transition removes its links;
-    /// default 50, as the plan service's `max_searches`: a heavy random-puncturing task meets
-    /// 10 to 30 failed transitions before a sequence whose every transition is planned).
+    /// default [`MAX_SEARCHES`]).
     pub max_searches: usize,
-    /// PlanRegrasp for each transition (default: the core's, with a 10 s budget per regrasp).
+    /// PlanRegrasp for each transition (default: the core's, with a [`REGRASP_BUDGET`] budget).
     pub regrasp: RegraspSettings,
-    /// Time for all the regrasps of one task, s (default 120, the plan service's default time
-    /// limit; the thesis spent 86 to 314 s per heavy task): when it runs out the task counts as
-    /// not planned (each regrasp's budget is cut to what is left).
+    /// Time for all the regrasps of one task, s (default [`TASK_BUDGET`]): when it runs out the
+    /// task counts as not planned (each regrasp's budget is cut to what is left).
     pub task_budget: f64,
     /// The grip wrench limits (default: the thesis' Baxter limits).
     pub limits: GripLimits,
@@ -140,12 +150,12 @@ impl Default for Settings {
                 object_yaws: vec![std::f64::consts::FRAC_PI_2, 0.0],
                 ..GraspCandidateSettings::default()
             },
-            max_searches: 50,
+            max_searches: MAX_SEARCHES,
             regrasp: RegraspSettings {
-                time_budget: 10.0,
+                time_budget: REGRASP_BUDGET,
                 ..RegraspSettings::default()
             },
-            task_budget: 120.0,
+            task_budget: TASK_BUDGET,
             limits: GripLimits::thesis(),
             options: CheckOptions::default(),
         }
