@@ -103,6 +103,43 @@ fn a_press_from_above_adds_friction() {
 }
 
 #[test]
+fn presses_that_only_hold_against_a_push_from_below_fail_at_rest() {
+    // Four frictional presses on the top corners and no table: drilling up from below (19 N along
+    // object +z at the centre, 6 N deviations) is held against the presses, but at zero force (the
+    // cone's apex, index nF = 4) nothing carries the weight.
+    let config = fhrc_core::stability::ContactConfiguration {
+        object_pose: Isometry3::translation(0.7, 0.0, 0.0),
+        environment: vec![],
+        presses: [(0.3, 0.2), (-0.3, 0.2), (0.3, -0.2), (-0.3, -0.2)]
+            .iter()
+            .map(|(x, y)| support::stability_cases::board_point(*x, *y, 1, 1.0))
+            .collect(),
+        grasps: vec![],
+    };
+    let object = board(0.4, Point3::origin());
+    let pose = Isometry3::translation(0.0, 0.0, -0.01);
+    let operation = support::stability_cases::drilling(&object, pose);
+    let verdict = |options: CheckOptions| {
+        PreparedContacts::new(&config, &object, &GripLimits::thesis(), &options)
+            .unwrap()
+            .check_operation(&operation)
+            .unwrap()
+    };
+    let primitives_only = CheckOptions {
+        at_rest: false,
+        ..CheckOptions::default()
+    };
+    assert!(verdict(primitives_only).is_stable());
+    assert_eq!(
+        verdict(CheckOptions::default()),
+        Verdict::Unstable {
+            failing_primitive: Some(4),
+            reason: UnstableReason::ContactInfeasible
+        }
+    );
+}
+
+#[test]
 fn a_grasp_is_a_wrench_box_contact() {
     // A palm-up grasp at the centre of mass alone: Pz = m g must stay within f+_z = 100 N.
     let config = fhrc_core::stability::ContactConfiguration {

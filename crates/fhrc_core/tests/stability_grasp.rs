@@ -293,17 +293,11 @@ fn drilling_from_above_is_checked_through_the_task_model() {
     // Drilling at the top surface centre (tool +z = object -z): primitives (+-6, +-6, 19) N.
     let object = board(1.0, Point3::origin());
     let pose = Isometry3::from_parts(Translation3::new(0.0, 0.0, 0.01), z_down());
-    let task = ForcefulTask {
-        id: "t".into(),
-        description: String::new(),
-        object: object.clone(),
-        operations: vec![ForcefulOperation::new(OperationType::Drilling, "d", pose)],
-    };
-    let modelled = model_task(&task, &OperationLibrary::thesis()).unwrap();
+    let operation = support::stability_cases::drilling(&object, pose);
     let v = check_grasp(
         &one_gripper(z_up()),
         &object,
-        &modelled.operations[0],
+        &operation,
         &GripLimits::thesis(),
         &CheckOptions::default(),
     )
@@ -312,6 +306,44 @@ fn drilling_from_above_is_checked_through_the_task_model() {
     // the worst is Rx/Ry at 1 - 0.06 / 0.1 = 0.4.
     let m = v.margin().unwrap();
     assert!((m - 0.4).abs() < 1e-9, "{v:?}");
+}
+
+#[test]
+fn a_push_against_the_weight_does_not_hide_a_grip_that_drops_the_object_at_rest() {
+    // Fingers down holding a 1.4 kg board: at rest they must pull Pz = -13.7 N, past f-_z = -13 N.
+    // Drilling up from below at the centre (19 N along object +z) lifts the board, so each
+    // primitive alone needs only Pz = +5.3 N: stable under the primitives, not between them and
+    // zero force (the cone's apex, index nF = 4), where the board slides out.
+    let object = board(1.4, Point3::origin());
+    let pose = Isometry3::from_parts(Translation3::new(0.0, 0.0, -0.01), z_up());
+    let operation = support::stability_cases::drilling(&object, pose);
+    let check = |options: &CheckOptions| {
+        check_grasp(
+            &one_gripper(z_down()),
+            &object,
+            &operation,
+            &GripLimits::thesis(),
+            options,
+        )
+        .unwrap()
+    };
+    let primitives_only = CheckOptions {
+        at_rest: false,
+        ..CheckOptions::default()
+    };
+    assert!(check(&primitives_only).is_stable());
+    let reason = UnstableReason::GripLimit {
+        gripper: 0,
+        component: 2,
+        bound: Bound::Lower,
+    };
+    assert_eq!(
+        check(&CheckOptions::default()),
+        Verdict::Unstable {
+            failing_primitive: Some(4),
+            reason
+        }
+    );
 }
 
 #[test]

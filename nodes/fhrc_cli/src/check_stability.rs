@@ -15,8 +15,8 @@
 //!                   "grasps": [ { "side": "left", "pose": { "position": [...], "orientation": [...] } } ] },
 //!     "operation": { "pose": { "position": [0, 0, 0.01], "orientation": [1, 0, 0, 0] },
 //!                    "type": "drilling" | "model": { "fz": 19, "fx": 6, "fy": 6 } | "wrench": [0, 0, 19, 0, 0, 0] },
-//!     "options": { "force_model": "conic", "include_gravity": true, "arm_gravity": false,
-//!                  "friction_model": "cone" } } ] }
+//!     "options": { "force_model": "conic", "include_gravity": true, "at_rest": true,
+//!                  "arm_gravity": false, "friction_model": "cone" } } ] }
 //! ```
 //! `arms` makes a grasp configuration (Eq. 4.2; each listed arm grasps at those joint angles),
 //! `contacts` a contact configuration (Eq. 4.3); give exactly one. Poses are the object frame in

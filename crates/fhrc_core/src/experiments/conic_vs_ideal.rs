@@ -386,8 +386,8 @@ fn time_checks(
         .map(|c| PreparedGrasp::new(c, object, &settings.limits, &conic))
         .collect::<Result<Vec<_>, _>>()?;
     let preparation_time = start.elapsed();
-    let ideal_wrenches = operation_wrenches(operation, ForceModel::Idealized);
-    let conic_wrenches = operation_wrenches(operation, ForceModel::Conic);
+    let ideal_wrenches = operation_wrenches(operation, ForceModel::Idealized, false);
+    let conic_wrenches = operation_wrenches(operation, ForceModel::Conic, false);
     let (_, ideal_time) = timed_count(&prepared, &ideal_wrenches, settings.timing_repeats)?;
     let (conic_stable, conic_time) =
         timed_count(&prepared, &conic_wrenches, settings.timing_repeats)?;
@@ -600,7 +600,7 @@ mod tests {
                             .unwrap();
                     let verdict = |model| {
                         grasp
-                            .check_wrenches(&operation_wrenches(&operation, model))
+                            .check_wrenches(&operation_wrenches(&operation, model, false))
                             .unwrap()
                     };
                     let conic = verdict(ForceModel::Conic).is_stable();

@@ -87,7 +87,7 @@ fn batch_wrenches<'a>(
         .iter()
         .enumerate()
         .map(|(o, op)| {
-            let wrenches = operation_wrenches(op, options.force_model);
+            let wrenches = operation_wrenches(op, options.force_model, options.checks_rest());
             for (i, w) in wrenches.iter().enumerate() {
                 require_finite(&format!("operations[{o}].wrenches[{i}]"), w.as_slice())?;
             }

@@ -1,5 +1,6 @@
 //! The conic model in the stability checks (thesis §4.1.2, §4.2.1 "Stability Check Using Conic
-//! Model"): a configuration is stable for an operation iff it is stable under every primitive force;
+//! Model"): a configuration is stable for an operation iff it is stable under every primitive force
+//! and, with the weight included, under the weight alone (the cone's apex, `CheckOptions::at_rest`);
 //! checking stops at the first failure.
 
 use std::borrow::Cow;
@@ -17,18 +18,25 @@ use crate::task::{ForceModel, ModelledOperation, ObjectDescription, idealized_wr
 
 /// The wrenches a configuration must resist for `operation` under `model`, in the object frame about
 /// its origin: the `nF` primitive forces (conic, thesis §4.1.2) or the one axis wrench (idealized,
-/// §4.1.1).
+/// §4.1.1), then, when `at_rest`, the zero operation wrench (the cone's apex: the weight alone),
+/// at index `nF` (1 for the idealized model).
 pub fn operation_wrenches(
     operation: &ModelledOperation,
     model: ForceModel,
+    at_rest: bool,
 ) -> Cow<'_, [Vector6<f64>]> {
-    match model {
-        ForceModel::Conic => Cow::Borrowed(&operation.primitives_object),
-        ForceModel::Idealized => Cow::Owned(vec![wrench_to_object_frame(
+    let mut wrenches = match model {
+        ForceModel::Conic if !at_rest => return Cow::Borrowed(&operation.primitives_object),
+        ForceModel::Conic => operation.primitives_object.clone(),
+        ForceModel::Idealized => vec![wrench_to_object_frame(
             &operation.operation.pose,
             &idealized_wrench(&operation.model),
-        )]),
+        )],
+    };
+    if at_rest {
+        wrenches.push(Vector6::zeros());
     }
+    Cow::Owned(wrenches)
 }
 
 /// What a conic-model check found, with the numbers the batch reports.
@@ -85,7 +93,11 @@ impl PreparedGrasp {
         &self,
         operation: &ModelledOperation,
     ) -> Result<Verdict, StabilityError> {
-        self.check_wrenches(&operation_wrenches(operation, self.force_model()))
+        self.check_wrenches(&operation_wrenches(
+            operation,
+            self.force_model(),
+            self.checks_rest(),
+        ))
     }
 
     pub(crate) fn conic_outcome(

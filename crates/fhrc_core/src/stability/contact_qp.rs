@@ -41,6 +41,8 @@ pub struct PreparedContacts {
     b: Vec<f64>,
     external: ExternalWrench,
     force_model: crate::task::ForceModel,
+    /// Whether operations are also checked under the weight alone (`CheckOptions::checks_rest`).
+    at_rest: bool,
 }
 
 impl fmt::Debug for PreparedContacts {
@@ -115,6 +117,7 @@ impl PreparedContacts {
             b,
             external,
             force_model: options.force_model,
+            at_rest: options.checks_rest(),
         })
     }
 
@@ -163,7 +166,7 @@ impl PreparedContacts {
         &mut self,
         operation: &ModelledOperation,
     ) -> Result<Verdict, StabilityError> {
-        let wrenches = operation_wrenches(operation, self.force_model);
+        let wrenches = operation_wrenches(operation, self.force_model, self.at_rest);
         self.check_wrenches(&wrenches)
     }
 

@@ -58,6 +58,7 @@ pub struct WrenchMargin {
 pub struct PreparedGrasp {
     kind: Kind,
     force_model: ForceModel,
+    at_rest: bool,
 }
 
 #[derive(Debug, Clone)]
@@ -112,6 +113,7 @@ impl PreparedGrasp {
         Ok(Self {
             kind,
             force_model: options.force_model,
+            at_rest: options.checks_rest(),
         })
     }
 
@@ -126,6 +128,12 @@ impl PreparedGrasp {
     /// The force model the configuration was prepared with.
     pub fn force_model(&self) -> ForceModel {
         self.force_model
+    }
+
+    /// Whether [`check_operation`](Self::check_operation) also checks the weight alone (the force
+    /// cone's apex, [`CheckOptions::checks_rest`]).
+    pub fn checks_rest(&self) -> bool {
+        self.at_rest
     }
 
     /// The margin of Eq. 4.2 for one operation wrench `w_object` (about the object-frame origin, in

@@ -92,6 +92,12 @@ pub struct CheckOptions {
     pub gravity: f64,
     /// Friction model of the contact check (default: the exact cone).
     pub friction_model: FrictionModel,
+    /// Also check the object under its weight alone, the apex of the operation's force cone
+    /// (default true; only with `include_gravity`). The operation's force grows from zero when
+    /// the tool touches and falls to zero when it leaves, and the object is held between
+    /// operations: a configuration stable only while the force pushes back against the weight
+    /// would drop the object then. The primitives alone bound the cone's far face only.
+    pub at_rest: bool,
 }
 
 impl Default for CheckOptions {
@@ -102,11 +108,17 @@ impl Default for CheckOptions {
             arm_gravity: false,
             gravity: 9.81,
             friction_model: FrictionModel::Cone,
+            at_rest: true,
         }
     }
 }
 
 impl CheckOptions {
+    /// Whether the checks add the cone's apex, the weight alone (`at_rest` and `include_gravity`).
+    pub fn checks_rest(&self) -> bool {
+        self.at_rest && self.include_gravity
+    }
+
     /// Checks `gravity` (finite, >= 0) and the pyramid's side count (>= 3).
     pub fn validate(&self) -> Result<(), StabilityError> {
         require_finite("gravity", &[self.gravity])?;

@@ -5,7 +5,10 @@
 #![allow(dead_code)]
 
 use fhrc_core::stability::{ARM_JOINTS, GraspConfiguration, GripperState, Side};
-use fhrc_core::task::{ObjectDescription, ObjectShape};
+use fhrc_core::task::{
+    ForcefulOperation, ForcefulTask, ModelledOperation, ObjectDescription, ObjectShape,
+    OperationLibrary, OperationType, model_task,
+};
 use nalgebra::{Isometry3, Point3, SMatrix, Translation3, UnitQuaternion, Vector3, Vector6};
 use rand::{Rng, RngExt};
 
@@ -22,6 +25,18 @@ pub fn board(mass: f64, com: Point3<f64>) -> ObjectDescription {
         centre_of_mass: com,
         friction: 0.5,
     }
+}
+
+/// One drilling at `pose` (object frame) on `object`, modelled with the thesis' library.
+pub fn drilling(object: &ObjectDescription, pose: Isometry3<f64>) -> ModelledOperation {
+    let task = ForcefulTask {
+        id: "t".into(),
+        description: String::new(),
+        object: object.clone(),
+        operations: vec![ForcefulOperation::new(OperationType::Drilling, "d", pose)],
+    };
+    let mut modelled = model_task(&task, &OperationLibrary::thesis()).unwrap();
+    modelled.operations.remove(0)
 }
 
 fn unit(rng: &mut impl Rng) -> Vector3<f64> {
