@@ -10,11 +10,15 @@ use thiserror::Error;
 /// sample or remove a grasp-graph link; the others are bad input.
 #[derive(Debug, Clone, PartialEq, Error)]
 pub enum RegraspError {
-    /// The start configuration fails the validity check (collision, limits).
-    #[error("the start configuration is invalid (in collision or out of limits)")]
+    /// The start configuration fails the validity check (collision, limits, the object held).
+    #[error(
+        "the start configuration is invalid (in collision, out of limits, or its grippers do not hold the object against gravity)"
+    )]
     StartInvalid,
     /// The goal configuration fails the validity check.
-    #[error("the goal configuration is invalid (in collision or out of limits)")]
+    #[error(
+        "the goal configuration is invalid (in collision, out of limits, or its grippers do not hold the object against gravity)"
+    )]
     GoalInvalid,
     /// RRT-Connect drew its whole iteration budget without connecting the trees.
     #[error("no path found in {iterations} iterations ({nodes} tree nodes)")]
