@@ -264,15 +264,7 @@ impl<'a> PlanRun<'a> {
                 "; the board is held at fallback_grasp_pose: no grasp at the configured task pose is stable against operation {o}"
             );
         }
-        self.planning.require_cover(&input, &table, None)?;
-        if request.plan_motions && input.mode == ContactMode::Grasps {
-            let (all, set) = (table.clone(), Arc::clone(&candidates));
-            let held = self
-                .blocking(&input, move |p, i| p.holding_under_gravity(i, &all, &set))
-                .await?;
-            self.planning.require_cover(&input, &table, Some(&held))?;
-            table = held;
-        }
+        self.planning.require_cover(&input, &table)?;
         self.layer("stability");
         let mut all = candidates.to_vec();
         let start = input.start.clone().map(|s| {

@@ -3,13 +3,12 @@
 //! planners over the stability table (Algorithms 1 and 2, tables 5.1 and 6.1).
 use fhrc_core::graph::contact_candidates::contact_candidates;
 use fhrc_core::graph::{
-    ArmChains, Candidate, ContactKeys, GraphError, LinkWeight, OperationGraph, PlannedSequence,
-    PlannerKind, StableSequence, StableTable, TransitionLoopError, first_stable_plan,
-    grasp_candidates, greedy_plan, plan_with_transitions, random_plan,
+    Candidate, ContactKeys, GraphError, LinkWeight, OperationGraph, PlannedSequence, PlannerKind,
+    StableSequence, StableTable, TransitionLoopError, first_stable_plan, grasp_candidates,
+    greedy_plan, plan_with_transitions, random_plan,
 };
 use fhrc_core::regrasp::{
-    ContactTransitionScene, GravityHold, TransitionMotion, TransitionOutcome,
-    plan_contact_transition,
+    ContactTransitionScene, TransitionMotion, TransitionOutcome, plan_contact_transition,
 };
 use fhrc_core::robot::RobotModel;
 use fhrc_core::robot::collision::{AllowedCollisions, Environment};
@@ -310,43 +309,10 @@ impl Planning {
         OperationGraph::build(table, keys, input.weight(), start).map_err(|e| graph_error(&e))
     }
 
-    /// `table` without the grasp-only candidates whose grippers do not hold the object under
-    /// gravity alone (Eq. 4.2 with the weight only): a regrasp releases the operation's force, so
-    /// Algorithm 1 can only leave or reach configurations that hold the object still (thesis
-    /// §5.2.3). Blocking: one grasp LP per candidate.
-    pub fn holding_under_gravity(
-        &self,
-        input: &PlanInput,
-        table: &StableTable,
-        candidates: &[Candidate],
-    ) -> Result<StableTable, Failure> {
-        let hold = GravityHold::thesis(input.object.clone());
-        let chains =
-            ArmChains::new(&self.model).map_err(|e| (Response::ERROR_INTERNAL, e.to_string()))?;
-        let mut stable = Vec::with_capacity(table.candidates * table.operations);
-        for (c, candidate) in candidates.iter().enumerate().take(table.candidates) {
-            let holds = !candidate.is_grasp_only()
-                || chains
-                    .grasp_configuration(candidate)
-                    .ok()
-                    .and_then(|g| hold.is_stable(&g.object_pose, g.grippers).ok())
-                    .unwrap_or(false);
-            stable.extend((0..table.operations).map(|o| holds && table.is_stable(c, o)));
-        }
-        StableTable::new(table.candidates, table.operations, stable)
-            .map_err(|e| (Response::ERROR_INTERNAL, e.to_string()))
-    }
-
     /// The error for a table with an operation no candidate is stable against, with why for
-    /// grasp-only candidates: `held` is the table after [`Self::holding_under_gravity`], when
-    /// that filter ran. `Ok` when every operation is covered.
-    pub fn require_cover(
-        &self,
-        input: &PlanInput,
-        table: &StableTable,
-        held: Option<&StableTable>,
-    ) -> Result<(), Failure> {
-        uncovered_failure(input, table, held).map_or(Ok(()), Err)
+    /// grasp-only candidates. `Ok` when every operation is covered.
+    pub fn require_cover(&self, input: &PlanInput, table: &StableTable) -> Result<(), Failure> {
+        uncovered_failure(input, table).map_or(Ok(()), Err)
     }
 
     /// The motion planning scene of `input`'s object in `environment`, kept while they stay the
@@ -519,44 +485,27 @@ fn board_of(object: &ObjectDescription) -> Result<fhrc_core::task::patterns::Boa
         .map_err(|e| format!("grasp candidates need a box board: {e}"))
 }
 
-/// [`Planning::require_cover`] without the planner: the first operation `table` (or, when the
-/// gravity filter ran, `held`) leaves uncovered, as ERROR_NO_STABLE_CONFIGURATION with its cause.
-pub fn uncovered_failure(
-    input: &PlanInput,
-    table: &StableTable,
-    held: Option<&StableTable>,
-) -> Option<Failure> {
-    let code = Response::ERROR_NO_STABLE_CONFIGURATION;
-    if let Some(o) = table.first_uncovered() {
-        let why = match input.mode {
-            ContactMode::Grasps => {
-                ": with grasps only, the board stays at its task pose and two grippers on opposite \
-                 edges resist a cut only along the line between them (Eq. 4.2, the thesis' grip \
-                 limits); add board turns or another task pose (grasp_candidates.object_yaws, \
-                 grasp_candidates.sampling.object_position, fallback_grasp_pose), try more \
-                 samples (sample_count), or plan with environment contacts"
-            }
-            ContactMode::Environment => {
-                ": try more samples (sample_count), another environment or contact mode"
-            }
-        };
-        return Some((
-            code,
-            format!("no candidate configuration is stable against operation {o}{why}"),
-        ));
-    }
-    let o = held?.first_uncovered()?;
-    let stable = (0..table.candidates)
-        .filter(|&c| table.is_stable(c, o))
-        .count();
+/// [`Planning::require_cover`] without the planner: the first operation `table` leaves uncovered,
+/// as ERROR_NO_STABLE_CONFIGURATION with its cause.
+pub fn uncovered_failure(input: &PlanInput, table: &StableTable) -> Option<Failure> {
+    let o = table.first_uncovered()?;
+    let why = match input.mode {
+        ContactMode::Grasps => {
+            ": with grasps only, the board stays at its task pose and two grippers on opposite \
+             edges resist a cut only along the line between them (Eq. 4.2, the thesis' grip \
+             limits), and they must also hold the board under its weight alone, before and after \
+             the operation's force (a heavy board needs grasps near the line through its centre \
+             of mass); add board turns or another task pose (grasp_candidates.object_yaws, \
+             grasp_candidates.sampling.object_position, fallback_grasp_pose), try more samples \
+             (sample_count), a lighter board, or plan with environment contacts"
+        }
+        ContactMode::Environment => {
+            ": try more samples (sample_count), another environment or contact mode"
+        }
+    };
     Some((
-        code,
-        format!(
-            "no candidate stable against operation {o} holds the board under gravity alone with \
-             both grippers ({stable} hold it only with the operation's force): a regrasp starts \
-             and ends with the operation's force off (thesis 5.2.3); plan without motions, with \
-             more samples (sample_count) or a lighter board"
-        ),
+        Response::ERROR_NO_STABLE_CONFIGURATION,
+        format!("no candidate configuration is stable against operation {o}{why}"),
     ))
 }
 
@@ -605,10 +554,9 @@ mod tests {
     }
 
     #[test]
-    fn a_covered_table_passes_with_and_without_the_gravity_filter() {
+    fn a_covered_table_passes() {
         let all = table([true, false, false, true]);
-        assert!(uncovered_failure(&input(ContactMode::Grasps), &all, None).is_none());
-        assert!(uncovered_failure(&input(ContactMode::Grasps), &all, Some(&all)).is_none());
+        assert!(uncovered_failure(&input(ContactMode::Grasps), &all).is_none());
     }
 
     #[test]
@@ -616,23 +564,11 @@ mod tests {
         let (code, message) = uncovered_failure(
             &input(ContactMode::Grasps),
             &table([true, false, true, false]),
-            None,
         )
         .unwrap();
         assert_eq!(code, Response::ERROR_NO_STABLE_CONFIGURATION);
         assert!(message.contains("operation 1"), "{message}");
         assert!(message.contains("object_yaws"), "{message}");
-    }
-
-    #[test]
-    fn an_operation_only_the_gravity_filter_uncovers_is_reported_as_such() {
-        let all = table([true, true, false, true]);
-        let held = table([true, false, false, false]);
-        let (code, message) =
-            uncovered_failure(&input(ContactMode::Grasps), &all, Some(&held)).unwrap();
-        assert_eq!(code, Response::ERROR_NO_STABLE_CONFIGURATION);
-        assert!(message.contains("operation 1"), "{message}");
-        assert!(message.contains("under gravity"), "{message}");
-        assert!(message.contains("(2 hold it"), "{message}");
+        assert!(message.contains("weight alone"), "{message}");
     }
 }

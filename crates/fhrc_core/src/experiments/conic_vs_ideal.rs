@@ -320,9 +320,12 @@ fn operation_rng(seed: u64, operation: &ModelledOperation) -> ChaCha8Rng {
     rng
 }
 
+/// The settings' options under `force_model`, without the weight-alone check: §4.4.2 compares
+/// the two operation models alone, on configurations chosen by the idealized one.
 fn options(settings: &Settings, force_model: ForceModel) -> CheckOptions {
     CheckOptions {
         force_model,
+        at_rest: false,
         ..settings.options
     }
 }

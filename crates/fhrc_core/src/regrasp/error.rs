@@ -12,12 +12,12 @@ use thiserror::Error;
 pub enum RegraspError {
     /// The start configuration fails the validity check (collision, limits, the object held).
     #[error(
-        "the start configuration is invalid (in collision, out of limits, or its grippers do not hold the object against gravity)"
+        "the start configuration is invalid (in collision, out of limits, or, holding the object, its grippers do not hold it against gravity)"
     )]
     StartInvalid,
     /// The goal configuration fails the validity check.
     #[error(
-        "the goal configuration is invalid (in collision, out of limits, or its grippers do not hold the object against gravity)"
+        "the goal configuration is invalid (in collision, out of limits, or, holding the object, its grippers do not hold it against gravity)"
     )]
     GoalInvalid,
     /// RRT-Connect drew its whole iteration budget without connecting the trees.

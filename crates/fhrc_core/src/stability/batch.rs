@@ -31,10 +31,12 @@ pub struct StabilityMatrix {
     pub operations: usize,
     /// Whether configuration `c` is stable against operation `o`.
     pub stable: Vec<bool>,
-    /// The margin (see [`Verdict`]): the smallest over the primitives checked, the failing one's when
-    /// unstable; `None` when not computed (contact checks, and verdicts inferred by containment).
+    /// The margin (see [`Verdict`]): the smallest over the wrenches checked (the primitives, then
+    /// the weight alone with `CheckOptions::at_rest`), the failing one's when unstable; `None` when
+    /// not computed (contact checks, and verdicts inferred by containment).
     pub margin: Vec<Option<f64>>,
-    /// The first failing primitive force of an unstable entry that was solved.
+    /// The first failing wrench of an unstable entry that was solved (index `nF`: the weight
+    /// alone).
     pub failing_primitive: Vec<Option<usize>>,
     /// Primitive-force problems (LPs or QPs) solved.
     pub problems_solved: usize,
@@ -98,10 +100,11 @@ fn batch_wrenches<'a>(
 
 /// The grasp check (Eq. 4.2) of every configuration against every operation under the conic (or
 /// idealized) model: each configuration prepared once ([`PreparedGrasp`]), each operation's
-/// primitives checked until the first failure.
+/// primitives, then the weight alone (`CheckOptions::at_rest`), checked until the first failure.
 ///
 /// # Complexity
-/// O(configs * operations * nF) small problems (unimanual: no LP; bimanual: a 26x6 dense LP).
+/// O(configs * operations * (nF + 1)) small problems (unimanual: no LP; bimanual: a 26x6 dense
+/// LP).
 pub fn check_batch(
     object: &ObjectDescription,
     configs: &[GraspConfiguration],

@@ -61,7 +61,8 @@ pub enum Verdict {
     },
     /// The configuration fails for at least one wrench.
     Unstable {
-        /// Index of the first failing primitive force (`None` when no single primitive applies).
+        /// Index of the first failing primitive force (`None` when no single primitive applies);
+        /// one past the last primitive for the weight alone (`CheckOptions::at_rest`).
         failing_primitive: Option<usize>,
         /// Why it fails (for the grasp check: the binding limit at the margin LP's optimum).
         reason: UnstableReason,
