@@ -427,4 +427,20 @@ fn batch_matrix_equals_one_check_per_entry() {
         }
     }
     assert!(matrix.problems_solved >= 9);
+    // Every stable entry solved its 4 primitives; the weight alone once per configuration that
+    // reached it, however many of its operations did.
+    let stable_entries = matrix.stable.iter().filter(|s| **s).count();
+    let rows_reaching_rest = (0..3)
+        .filter(|&c| (0..3).any(|o| matrix.is_stable(c, o)))
+        .count();
+    assert!(stable_entries > rows_reaching_rest, "{:?}", matrix.stable);
+    assert!(matrix.failing_primitive.iter().all(|p| *p != Some(4)));
+    let unstable_solves: usize = (0..9)
+        .filter(|&e| !matrix.stable[e])
+        .map(|e| matrix.failing_primitive[e].unwrap() + 1)
+        .sum();
+    assert_eq!(
+        matrix.problems_solved,
+        4 * stable_entries + rows_reaching_rest + unstable_solves
+    );
 }

@@ -141,8 +141,8 @@ pub struct Row {
 /// configurations, and [`OperationGraph::build`] with its shortest sequence.
 ///
 /// # Complexity
-/// Per task and size: naive `size x operations x (nF + 1)` QPs (the primitives and the weight
-/// alone); containment fewer, plus the graph's
+/// Per task and size: naive `size x (operations x nF + 1)` QPs (the primitives, and the weight
+/// alone once per configuration); containment fewer, plus the graph's
 /// O(size^2) contact-set comparisons within gravity groups.
 pub fn run(settings: &Settings) -> Result<Vec<Row>, GraphError> {
     settings.validate()?;

@@ -100,10 +100,11 @@ fn batch_wrenches<'a>(
 
 /// The grasp check (Eq. 4.2) of every configuration against every operation under the conic (or
 /// idealized) model: each configuration prepared once ([`PreparedGrasp`]), each operation's
-/// primitives, then the weight alone (`CheckOptions::at_rest`), checked until the first failure.
+/// primitives, then the weight alone (`CheckOptions::at_rest`, solved once per configuration),
+/// checked until the first failure.
 ///
 /// # Complexity
-/// O(configs * operations * (nF + 1)) small problems (unimanual: no LP; bimanual: a 26x6 dense
+/// O(configs * (operations * nF + 1)) small problems (unimanual: no LP; bimanual: a 26x6 dense
 /// LP).
 pub fn check_batch(
     object: &ObjectDescription,

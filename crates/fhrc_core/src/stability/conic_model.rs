@@ -39,6 +39,12 @@ pub fn operation_wrenches(
     Cow::Owned(wrenches)
 }
 
+/// Whether `w` is the zero operation wrench (the weight alone), whose problem depends only on the
+/// configuration, so the prepared configurations solve it once.
+pub(crate) fn is_zero(w: &Vector6<f64>) -> bool {
+    w.iter().all(|v| *v == 0.0)
+}
+
 /// What a conic-model check found, with the numbers the batch reports.
 #[derive(Debug, Clone, Copy, PartialEq)]
 pub(crate) struct ConicOutcome {
@@ -108,10 +114,23 @@ impl PreparedGrasp {
             require_finite(&format!("wrenches[{i}]"), w.as_slice())?;
         }
         let mut start = [0.0; UNKNOWNS];
-        Ok(first_failure(wrenches.len(), |i| {
-            let m = self.margin_from(&wrenches[i], &mut start);
-            (m.margin, m.binding)
-        }))
+        let mut reused = 0;
+        let mut outcome = first_failure(wrenches.len(), |i| {
+            let mut solve = || {
+                let m = self.margin_from(&wrenches[i], &mut start);
+                (m.margin, m.binding)
+            };
+            if !is_zero(&wrenches[i]) {
+                return solve();
+            }
+            if let Some(known) = self.rest.get() {
+                reused += 1;
+                return *known;
+            }
+            *self.rest.get_or_init(solve)
+        });
+        outcome.solved -= reused;
+        Ok(outcome)
     }
 }
 

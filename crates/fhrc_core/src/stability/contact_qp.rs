@@ -21,7 +21,7 @@ use nalgebra::{Isometry3, Matrix3, Vector3, Vector6};
 
 use super::clarabel_lp::quiet_settings;
 use super::configuration::{ContactConfiguration, ContactPoint, checked_pose};
-use super::conic_model::{ConicOutcome, first_failure, operation_wrenches};
+use super::conic_model::{ConicOutcome, first_failure, is_zero, operation_wrenches};
 use super::error::{StabilityError, require_finite};
 use super::external_wrench::ExternalWrench;
 use super::options::{CheckOptions, FrictionModel, GripLimits};
@@ -43,6 +43,8 @@ pub struct PreparedContacts {
     force_model: crate::task::ForceModel,
     /// Whether operations are also checked under the weight alone (`CheckOptions::checks_rest`).
     at_rest: bool,
+    /// The QP's verdict under a zero operation wrench (the weight alone), solved once.
+    rest: Option<Result<(), UnstableReason>>,
 }
 
 impl fmt::Debug for PreparedContacts {
@@ -118,6 +120,7 @@ impl PreparedContacts {
             external,
             force_model: options.force_model,
             at_rest: options.checks_rest(),
+            rest: None,
         })
     }
 
@@ -177,11 +180,23 @@ impl PreparedContacts {
         for (i, w) in wrenches.iter().enumerate() {
             require_finite(&format!("wrenches[{i}]"), w.as_slice())?;
         }
-        let mut outcome =
-            first_failure(wrenches.len(), |i| match self.solve_checked(&wrenches[i]) {
-                Ok(_) => (0.0, UnstableReason::ContactInfeasible),
+        let mut reused = 0;
+        let mut outcome = first_failure(wrenches.len(), |i| {
+            let verdict = if !is_zero(&wrenches[i]) {
+                self.solve_checked(&wrenches[i]).map(|_| ())
+            } else if let Some(known) = self.rest {
+                reused += 1;
+                known
+            } else {
+                let solved = self.solve_checked(&wrenches[i]).map(|_| ());
+                *self.rest.insert(solved)
+            };
+            match verdict {
+                Ok(()) => (0.0, UnstableReason::ContactInfeasible),
                 Err(reason) => (f64::NEG_INFINITY, reason),
-            });
+            }
+        });
+        outcome.solved -= reused;
         if let Verdict::Stable { .. } = outcome.verdict {
             outcome.verdict = Verdict::Stable { margin: 0.0 };
         }

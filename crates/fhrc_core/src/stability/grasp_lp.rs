@@ -59,6 +59,9 @@ pub struct PreparedGrasp {
     kind: Kind,
     force_model: ForceModel,
     at_rest: bool,
+    /// The margin and binding limit under a zero operation wrench (the weight alone), solved
+    /// once: it does not depend on the operation.
+    pub(crate) rest: std::sync::OnceLock<(f64, UnstableReason)>,
 }
 
 #[derive(Debug, Clone)]
@@ -114,6 +117,7 @@ impl PreparedGrasp {
             kind,
             force_model: options.force_model,
             at_rest: options.checks_rest(),
+            rest: std::sync::OnceLock::new(),
         })
     }
 
