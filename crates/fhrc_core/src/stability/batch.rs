@@ -35,8 +35,8 @@ pub struct StabilityMatrix {
     /// the weight alone with `CheckOptions::at_rest`), the failing one's when unstable; `None` when
     /// not computed (contact checks, and verdicts inferred by containment).
     pub margin: Vec<Option<f64>>,
-    /// The first failing wrench of an unstable entry that was solved (index `nF`: the weight
-    /// alone).
+    /// The first failing wrench of an unstable entry that was solved (one past the last primitive:
+    /// the weight alone).
     pub failing_primitive: Vec<Option<usize>>,
     /// Primitive-force problems (LPs or QPs) solved.
     pub problems_solved: usize,
