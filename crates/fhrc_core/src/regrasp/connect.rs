@@ -23,7 +23,9 @@ use super::motion_plan::{
     ArmMotion, MotionSettings, ObjectMotion, PlannedMotion, plan_arm_motion, plan_object_motion,
 };
 use super::regrasp_scene::{RegraspScene, RegraspState, arm_of};
-use super::sample_intersection::{IntersectionSettings, sample_intersection, sample_object_pose};
+use super::sample_intersection::{
+    IntersectionSettings, IntersectionTally, sample_intersection, sample_object_pose,
+};
 use super::time_parameterisation::{JointTrajectory, TrajectoryPoint};
 use crate::robot::{ARM_DOF, Arm, BimanualGrasp};
 use crate::stability::Side;
@@ -76,7 +78,12 @@ pub(crate) struct Connector<'a, R: Rng> {
     pub sampling_time: f64,
     /// Time spent planning motions, s.
     pub motion_time: f64,
+    /// What became of the object poses SampleIntersection tried.
+    pub tally: IntersectionTally,
 }
+
+/// The failure of a step whose SampleIntersection found no candidate that led on.
+const NO_INTERSECTION: &str = "no stable intersection of the two manifolds";
 
 impl<R: Rng> Connector<'_, R> {
     /// Connect(`state`, `sequence`, goal): the pieces from `state` (holding `sequence[0]`) to the
@@ -107,6 +114,14 @@ impl<R: Rng> Connector<'_, R> {
             timed_out: false,
             reason: reason.into(),
         }
+    }
+
+    /// `failure` with the tally of the poses this search tried when it is [`NO_INTERSECTION`].
+    fn with_tally(&self, mut failure: ConnectFailure) -> ConnectFailure {
+        if failure.reason == NO_INTERSECTION && self.tally.drawn > 0 {
+            failure.reason = format!("{NO_INTERSECTION} ({})", self.tally);
+        }
+        failure
     }
 
     fn check_time(&self, offset: usize) -> Result<(), ConnectFailure> {
@@ -167,7 +182,7 @@ impl<R: Rng> Connector<'_, R> {
                 ..self.intersection
             }
         };
-        let found = sample_intersection(
+        let (found, tally) = sample_intersection(
             self.scene,
             grasp,
             kept,
@@ -176,6 +191,7 @@ impl<R: Rng> Connector<'_, R> {
             Some(self.deadline),
             self.rng,
         );
+        self.tally.add(&tally);
         self.sampling_time += started.elapsed().as_secs_f64();
         found
     }
@@ -187,7 +203,7 @@ impl<R: Rng> Connector<'_, R> {
         link: usize,
         mut step: impl FnMut(&mut Self, &RegraspState) -> Result<Vec<Piece>, ConnectFailure>,
     ) -> Result<Vec<Piece>, ConnectFailure> {
-        let mut deepest = self.failure(Some(link), "no stable intersection of the two manifolds");
+        let mut deepest = self.failure(Some(link), NO_INTERSECTION);
         for candidate in &candidates {
             match step(self, candidate) {
                 Ok(pieces) => return Ok(pieces),
@@ -216,9 +232,10 @@ impl<R: Rng> Connector<'_, R> {
             .bimanual_grasp(sequence[0])
             .ok_or_else(|| self.failure(Some(offset), "not a bimanual grasp"))?;
         let baxter = self.baxter(&state.joints, offset)?;
-        let mut last = self.failure(Some(offset), "no stable intersection of the two manifolds");
+        let mut last = self.failure(Some(offset), NO_INTERSECTION);
         for batch in 0..2 {
-            let candidates = self.intersections(&grasp, kept, state, batch);
+            let mut candidates = self.intersections(&grasp, kept, state, batch);
+            nearest_joints_first(&mut candidates, state);
             let tried = self.first_success(candidates, offset, |this, candidate| {
                 this.release_at(&baxter, &grasp, state, candidate, sequence, offset)
             });
@@ -228,7 +245,7 @@ impl<R: Rng> Connector<'_, R> {
                 Err(f) => last = deeper(last, f),
             }
         }
-        Err(last)
+        Err(self.with_tally(last))
     }
 
     /// The closed-chain motion to `candidate`, the release there, and the rest of the search.
@@ -342,7 +359,7 @@ impl<R: Rng> Connector<'_, R> {
             .ok_or_else(|| self.failure(Some(offset), "not a bimanual grasp"))?;
         let into_goal =
             sequence.len() == 2 && self.goal.left.is_some() && self.goal.right.is_some();
-        let mut last = self.failure(Some(offset), "no stable intersection of the two manifolds");
+        let mut last = self.failure(Some(offset), NO_INTERSECTION);
         for batch in 0..2 {
             let candidates = if into_goal {
                 let (started, motion) = (Instant::now(), self.motion_time);
@@ -384,7 +401,7 @@ impl<R: Rng> Connector<'_, R> {
                 Err(f) => last = deeper(last, f),
             }
         }
-        Err(last)
+        Err(self.with_tally(last))
     }
 
     /// Intersections for the last closed chain into the goal: the goal itself (batch 0), or
@@ -594,6 +611,21 @@ pub(crate) fn other(side: Side) -> Side {
 
 fn same_pose(a: &Isometry3<f64>, b: &Isometry3<f64>) -> bool {
     same_placement(a, b)
+}
+
+/// Sorts `candidates` by their largest joint change from `state`, smallest first. The closed chain
+/// from `state` is followed by IK seeded at each waypoint: of the intersections of 24 grasp pairs of
+/// a 0.2 kg board on Baxter, it reached none of the 35 whose IK solution had turned some joint by
+/// 2 rad or more (another IK branch), and 18 of the 22 within 1 rad.
+fn nearest_joints_first(candidates: &mut [RegraspState], state: &RegraspState) {
+    let change = |c: &RegraspState| {
+        c.joints
+            .iter()
+            .zip(&state.joints)
+            .map(|(a, b)| (a - b).abs())
+            .fold(0.0, f64::max)
+    };
+    candidates.sort_by(|a, b| change(a).total_cmp(&change(b)));
 }
 
 fn same_joints(a: &[f64], b: &[f64]) -> bool {

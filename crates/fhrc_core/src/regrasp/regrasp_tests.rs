@@ -349,6 +349,14 @@ fn regrasp_statistics() {
     }
 }
 
+/// The bimanual grasp of a state holding the object with both grippers.
+fn grasp_of(state: &RegraspState) -> crate::robot::BimanualGrasp {
+    crate::robot::BimanualGrasp {
+        left: state.left.unwrap(),
+        right: state.right.unwrap(),
+    }
+}
+
 /// SampleIntersection draws its poses and IK seeds in order and solves each round in parallel:
 /// one thread and three find the same intersections of a light board's manifolds.
 #[test]
@@ -356,10 +364,7 @@ fn sample_intersection_does_not_depend_on_the_number_of_threads() {
     let scene = scene(0.05);
     let mut rng = ChaCha8Rng::seed_from_u64(21);
     let near = bimanual_state(&scene, None, &mut rng);
-    let grasp = crate::robot::BimanualGrasp {
-        left: near.left.unwrap(),
-        right: near.right.unwrap(),
-    };
+    let grasp = grasp_of(&near);
     let settings = IntersectionSettings {
         samples: 5,
         max_draws: 200,
@@ -368,7 +373,7 @@ fn sample_intersection_does_not_depend_on_the_number_of_threads() {
     let found_on = |threads| {
         crate::test_support::on_threads(threads, || {
             let mut rng = ChaCha8Rng::seed_from_u64(4);
-            sample_intersection(&scene, &grasp, Side::Left, &near, &settings, None, &mut rng)
+            sample_intersection(&scene, &grasp, Side::Left, &near, &settings, None, &mut rng).0
         })
     };
     let one = found_on(1);
@@ -382,4 +387,34 @@ fn sample_intersection_does_not_depend_on_the_number_of_threads() {
         assert_eq!(a.object_pose, b.object_pose);
         assert_eq!(a.joints, b.joints);
     }
+}
+
+/// SampleIntersection accounts for every pose it tried: each is an intersection, out of the
+/// grippers' reach, in collision or out of limits, or not held by the kept gripper alone (a heavy
+/// board whose kept gripper cannot hold it where it is: that first pose is not held).
+#[test]
+fn sample_intersection_accounts_for_every_pose_it_tried() {
+    let scene = scene(HEAVY);
+    let mut rng = ChaCha8Rng::seed_from_u64(5);
+    let near = loop {
+        let near = bimanual_state(&scene, None, &mut rng);
+        let baxter = scene.baxter_scene(&near.joints).unwrap();
+        if !scene.holds(&baxter, &near, &[Side::Left]) {
+            break near;
+        }
+    };
+    let grasp = grasp_of(&near);
+    let settings = IntersectionSettings {
+        samples: 1000,
+        max_draws: 200,
+        ..IntersectionSettings::default()
+    };
+    let (found, tally) =
+        sample_intersection(&scene, &grasp, Side::Left, &near, &settings, None, &mut rng);
+    assert_eq!(tally.drawn, 201, "{tally}");
+    let missed = tally.unreachable + tally.colliding + tally.not_held;
+    assert_eq!(found.len() + missed, tally.drawn, "{tally}");
+    assert!(tally.not_held >= 1, "{tally}");
+    let shown = tally.to_string();
+    assert!(shown.starts_with("201 object poses tried: "), "{shown}");
 }

@@ -141,6 +141,59 @@ fn random_turn(range: f64, rng: &mut impl Rng) -> UnitQuaternion<f64> {
 /// Object poses [`sample_intersection`] draws and solves together (in parallel).
 pub const DRAWS_PER_ROUND: usize = 16;
 
+/// What became of the object poses SampleIntersection tried: the reason a regrasp finds no
+/// intersection.
+#[derive(Debug, Clone, Copy, Default, PartialEq, Eq)]
+pub struct IntersectionTally {
+    /// Object poses tried.
+    pub drawn: usize,
+    /// Poses where inverse kinematics found no solution for both grippers.
+    pub unreachable: usize,
+    /// Poses solved but in collision or out of joint limits.
+    pub colliding: usize,
+    /// Valid poses where the kept gripper alone does not hold the object against gravity.
+    pub not_held: usize,
+}
+
+impl IntersectionTally {
+    /// Counts one pose tried.
+    fn count(&mut self, outcome: &Result<RegraspState, Miss>) {
+        self.drawn += 1;
+        match outcome {
+            Ok(_) => {}
+            Err(Miss::Unreachable) => self.unreachable += 1,
+            Err(Miss::Colliding) => self.colliding += 1,
+            Err(Miss::NotHeld) => self.not_held += 1,
+        }
+    }
+
+    /// Adds `other`'s counts.
+    pub fn add(&mut self, other: &Self) {
+        self.drawn += other.drawn;
+        self.unreachable += other.unreachable;
+        self.colliding += other.colliding;
+        self.not_held += other.not_held;
+    }
+}
+
+impl std::fmt::Display for IntersectionTally {
+    fn fmt(&self, f: &mut std::fmt::Formatter<'_>) -> std::fmt::Result {
+        write!(
+            f,
+            "{} object poses tried: {} out of the grippers' reach, {} in collision or out of limits, {} not held by the kept gripper alone",
+            self.drawn, self.unreachable, self.colliding, self.not_held
+        )
+    }
+}
+
+/// Why one pose is not an intersection.
+#[derive(Debug, Clone, Copy, PartialEq, Eq)]
+enum Miss {
+    Unreachable,
+    Colliding,
+    NotHeld,
+}
+
 /// SampleIntersection (Algorithm 1, §5.2.3): up to `k = settings.samples` configurations where the
 /// bimanual `grasp` holds the object and the gripper of `kept` alone holds it stable under gravity
 /// ([`GravityHold`](super::GravityHold)), both arms collision-free with the object. The first
@@ -150,7 +203,9 @@ pub const DRAWS_PER_ROUND: usize = 16;
 ///
 /// The draws are made in rounds of [`DRAWS_PER_ROUND`], each round's poses and IK seeds drawn in
 /// order from `rng` and solved in parallel, so the result does not depend on the thread count.
-/// Stops early, with what it found, at `deadline` (checked between rounds).
+/// Stops early, with what it found, at `deadline` (checked between rounds). Returns the
+/// configurations and what became of every pose tried ([`IntersectionTally`]; those of the last
+/// round beyond `k` included).
 ///
 /// # Complexity
 /// At most `max_draws + 1` bimanual IK solves (over the cores), collision checks and grasp LPs.
@@ -162,14 +217,15 @@ pub fn sample_intersection(
     settings: &IntersectionSettings,
     deadline: Option<Instant>,
     rng: &mut impl Rng,
-) -> Vec<RegraspState> {
+) -> (Vec<RegraspState>, IntersectionTally) {
     let kept_grasp = match kept {
         Side::Left => grasp.left,
         Side::Right => grasp.right,
     };
     let mut found = Vec::new();
+    let mut tally = IntersectionTally::default();
     let Ok(baxter) = scene.baxter_scene(&near.joints) else {
-        return found;
+        return (found, tally);
     };
     let first = usize::from(!settings.include_current);
     let mut draws = (first..=settings.max_draws).peekable();
@@ -189,21 +245,24 @@ pub fn sample_intersection(
                 (pose, rng.random::<u64>())
             })
             .collect();
-        let states: Vec<Option<RegraspState>> = round
+        let states: Vec<Result<RegraspState, Miss>> = round
             .par_iter()
             .map(|(pose, seed)| {
                 let mut own = ChaCha8Rng::seed_from_u64(*seed);
                 intersection_at(scene, &baxter, grasp, kept, near, pose, &mut own)
             })
             .collect();
+        for state in &states {
+            tally.count(state);
+        }
         let wanted = settings.samples - found.len();
         found.extend(states.into_iter().flatten().take(wanted));
     }
-    found
+    (found, tally)
 }
 
 /// The configuration holding `grasp` at `pose` by IK seeded with `near`, if collision-free and
-/// stable with `kept` alone.
+/// stable with `kept` alone; else why not.
 fn intersection_at(
     scene: &RegraspScene,
     baxter: &BaxterScene,
@@ -212,21 +271,25 @@ fn intersection_at(
     near: &RegraspState,
     pose: &Isometry3<f64>,
     rng: &mut impl Rng,
-) -> Option<RegraspState> {
+) -> Result<RegraspState, Miss> {
     let (left, right) = split(&near.joints);
     let solution = scene
         .ik()
         .solve(pose, grasp, Some((&left, &right)), rng)
-        .ok()?;
+        .map_err(|_| Miss::Unreachable)?;
     let state = RegraspState {
         object_pose: *pose,
         joints: concat(&solution.left.q, &solution.right.q),
         left: Some(grasp.left),
         right: Some(grasp.right),
     };
-    let valid =
-        baxter.bimanual_is_valid(&state.joints, Some(pose)) && scene.holds(baxter, &state, &[kept]);
-    valid.then_some(state)
+    if !baxter.bimanual_is_valid(&state.joints, Some(pose)) {
+        return Err(Miss::Colliding);
+    }
+    if !scene.holds(baxter, &state, &[kept]) {
+        return Err(Miss::NotHeld);
+    }
+    Ok(state)
 }
 
 #[cfg(test)]
