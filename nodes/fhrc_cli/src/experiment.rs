@@ -64,6 +64,10 @@ pub struct PlanningTimeArgs {
     /// Operation-graph searches per task at most (each failed transition removes its links).
     #[arg(long, default_value_t = planning_time::MAX_SEARCHES)]
     max_searches: usize,
+    /// Task patterns, one row per weight each (default: the three of table 5.2; any pattern on
+    /// the chapter-5 board).
+    #[arg(long, value_delimiter = ',')]
+    families: Vec<String>,
 }
 
 /// Options of `motion-peer`.
@@ -271,6 +275,9 @@ fn planning_time_table(args: &PlanningTimeArgs) -> Result<ExitCode, String> {
     settings.regrasp.time_budget = args.regrasp_budget;
     settings.task_budget = args.task_budget;
     settings.max_searches = args.max_searches;
+    if !args.families.is_empty() {
+        settings.families.clone_from(&args.families);
+    }
     if args.masses.len() != 2 {
         return Err("--masses: give two, heavy then light (kg)".into());
     }

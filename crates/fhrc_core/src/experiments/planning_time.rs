@@ -164,7 +164,8 @@ impl Default for Settings {
 
 impl Settings {
     /// Checks the counts (tasks 1..=1000, candidates 1..=100 000, searches at least 1), the
-    /// families (random task patterns, at least one), the weights (at least one, masses finite and
+    /// families (task patterns, at least one; a fixed pattern's tasks differ only in their grasp
+    /// candidates and the planners' draws), the weights (at least one, masses finite and
     /// positive), the regrasp settings, the grip limits and the check options.
     pub fn validate(&self) -> Result<(), ExperimentError> {
         let bad = |field: &str, reason: &str| ExperimentError::bad_setting(field, reason);
@@ -184,10 +185,10 @@ impl Settings {
             return Err(bad("families", "must name at least one task pattern"));
         }
         for family in &self.families {
-            if !TaskPattern::from_name(family).is_some_and(|p| p.is_random()) {
+            if TaskPattern::from_name(family).is_none() {
                 return Err(bad(
                     "families",
-                    &format!("{family:?} is not a random task pattern"),
+                    &format!("{family:?} is not a task pattern"),
                 ));
             }
         }
@@ -263,7 +264,8 @@ pub struct Row {
     pub thesis: Option<ThesisTimes>,
     /// Tasks without a stable sequence (an operation with no stable candidate).
     pub uncovered: usize,
-    /// Why regrasps failed: the error (its first 80 characters) and how often.
+    /// Why regrasps failed: the kind of error ([`failure_kind`]: its numbers as `N`, without the
+    /// tally of the poses tried) and how often.
     pub failures: BTreeMap<String, usize>,
     /// Every task.
     pub per_task: Vec<TaskTimes>,
@@ -425,6 +427,24 @@ fn run_task(
     Ok(times)
 }
 
+/// A regrasp error without its numbers (each run of digits, with a decimal point, is `N`) and
+/// without SampleIntersection's tally in brackets, at most 100 characters: its kind.
+fn failure_kind(reason: &str) -> String {
+    let mut kind = String::new();
+    let mut in_number = false;
+    for c in reason.chars() {
+        let digit = c.is_ascii_digit() || (in_number && c == '.');
+        if digit && !in_number {
+            kind.push('N');
+        } else if !digit {
+            kind.push(c);
+        }
+        in_number = digit;
+    }
+    let kind = kind.split(" (N object poses").next().unwrap_or(&kind);
+    kind.chars().take(100).collect()
+}
+
 fn row(family: &str, weight: &Weight, per_task: Vec<TaskTimes>) -> Row {
     let planned: Vec<&TaskTimes> = per_task.iter().filter(|t| t.planned).collect();
     let stats =
@@ -432,8 +452,7 @@ fn row(family: &str, weight: &Weight, per_task: Vec<TaskTimes>) -> Row {
     let tasks = per_task.len();
     let mut failures = BTreeMap::new();
     for reason in per_task.iter().flat_map(|t| &t.failures) {
-        let key: String = reason.chars().take(80).collect();
-        *failures.entry(key).or_default() += 1;
+        *failures.entry(failure_kind(reason)).or_default() += 1;
     }
     Row {
         uncovered: per_task.iter().filter(|t| !t.covered).count(),
@@ -529,6 +548,22 @@ pub fn format_table(rows: &[Row]) -> String {
 mod tests {
     use super::*;
 
+    #[test]
+    fn failure_kinds_drop_the_numbers_and_the_tally() {
+        let a = "no regrasp in 1 attempts: object waypoint 10: joint 12 jumps by 3.245 rad (at most 0.200 rad)";
+        let b = "no regrasp in 2 attempts: object waypoint 3: joint 4 jumps by 0.5 rad (at most 0.2 rad)";
+        assert_eq!(failure_kind(a), failure_kind(b));
+        assert_eq!(
+            failure_kind(a),
+            "no regrasp in N attempts: object waypoint N: joint N jumps by N rad (at most N rad)"
+        );
+        let tallied = "no regrasp in 1 attempts: no stable intersection of the two manifolds (1001 object poses tried: 700 out of the grippers' reach)";
+        assert_eq!(
+            failure_kind(tallied),
+            "no regrasp in N attempts: no stable intersection of the two manifolds"
+        );
+    }
+
     fn small_settings() -> Settings {
         let mut settings = Settings {
             tasks_per_family: 1,
@@ -614,7 +649,7 @@ mod tests {
                 .contains("weights")
         );
         let settings = Settings {
-            families: vec!["rectangular_cut".into()],
+            families: vec!["rectangular_cutt".into()],
             ..Settings::default()
         };
         assert!(
@@ -624,6 +659,11 @@ mod tests {
                 .to_string()
                 .contains("families")
         );
+        let fixed = Settings {
+            families: vec!["rectangular_cut".into()],
+            ..Settings::default()
+        };
+        assert!(fixed.validate().is_ok(), "a fixed pattern is a family too");
         assert!(serde_norway::from_str::<Settings>("seed: 1\ntask_per_family: 3\n").is_err());
     }
 }
