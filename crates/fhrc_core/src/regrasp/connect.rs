@@ -705,3 +705,37 @@ pub(crate) fn reversed<const N: usize>(trajectory: &JointTrajectory<N>) -> Joint
         .collect();
     JointTrajectory { points }
 }
+
+#[cfg(test)]
+mod tests {
+    use nalgebra::Isometry3;
+
+    use super::*;
+
+    fn state_with(joints: [f64; 2 * ARM_DOF]) -> RegraspState {
+        RegraspState {
+            object_pose: Isometry3::identity(),
+            joints,
+            left: None,
+            right: None,
+        }
+    }
+
+    #[test]
+    fn intersections_nearest_in_joints_come_first() {
+        let now = state_with([0.0; 2 * ARM_DOF]);
+        let moved = |joint: usize, by: f64| {
+            let mut joints = [0.1; 2 * ARM_DOF];
+            joints[joint] = by;
+            state_with(joints)
+        };
+        // Largest joint changes 2.5, 0.1 and 0.8 rad.
+        let mut candidates = vec![moved(13, 2.5), moved(0, -0.1), moved(6, -0.8)];
+        nearest_joints_first(&mut candidates, &now);
+        let firsts: Vec<f64> = candidates
+            .iter()
+            .map(|c| c.joints.iter().map(|q| q.abs()).fold(0.0, f64::max))
+            .collect();
+        assert_eq!(firsts, vec![0.1, 0.8, 2.5]);
+    }
+}
