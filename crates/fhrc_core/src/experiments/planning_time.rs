@@ -649,7 +649,7 @@ mod tests {
                 .contains("weights")
         );
         let settings = Settings {
-            families: vec!["rectangular_cutt".into()],
+            families: vec!["no_such_pattern".into()],
             ..Settings::default()
         };
         assert!(

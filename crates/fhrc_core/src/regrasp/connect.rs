@@ -78,8 +78,6 @@ pub(crate) struct Connector<'a, R: Rng> {
     pub sampling_time: f64,
     /// Time spent planning motions, s.
     pub motion_time: f64,
-    /// What became of the object poses SampleIntersection tried.
-    pub tally: IntersectionTally,
 }
 
 /// The failure of a step whose SampleIntersection found no candidate that led on.
@@ -114,14 +112,6 @@ impl<R: Rng> Connector<'_, R> {
             timed_out: false,
             reason: reason.into(),
         }
-    }
-
-    /// `failure` with the tally of the poses this search tried when it is [`NO_INTERSECTION`].
-    fn with_tally(&self, mut failure: ConnectFailure) -> ConnectFailure {
-        if failure.reason == NO_INTERSECTION && self.tally.drawn > 0 {
-            failure.reason = format!("{NO_INTERSECTION} ({})", self.tally);
-        }
-        failure
     }
 
     fn check_time(&self, offset: usize) -> Result<(), ConnectFailure> {
@@ -159,13 +149,14 @@ impl<R: Rng> Connector<'_, R> {
 
     /// SampleIntersection in two batches: the object where it is first (enough for a light
     /// object), the other `k - 1` only when that one fails, so that a regrasp in place costs one
-    /// IK solve.
+    /// IK solve. What became of the poses tried is added to `tally`.
     fn intersections(
         &mut self,
         grasp: &BimanualGrasp,
         kept: Side,
         near: &RegraspState,
         batch: usize,
+        tally: &mut IntersectionTally,
     ) -> Vec<RegraspState> {
         let started = Instant::now();
         let settings = if batch == 0 {
@@ -182,7 +173,7 @@ impl<R: Rng> Connector<'_, R> {
                 ..self.intersection
             }
         };
-        let (found, tally) = sample_intersection(
+        let (found, tried) = sample_intersection(
             self.scene,
             grasp,
             kept,
@@ -191,7 +182,7 @@ impl<R: Rng> Connector<'_, R> {
             Some(self.deadline),
             self.rng,
         );
-        self.tally.add(&tally);
+        tally.add(&tried);
         self.sampling_time += started.elapsed().as_secs_f64();
         found
     }
@@ -233,8 +224,9 @@ impl<R: Rng> Connector<'_, R> {
             .ok_or_else(|| self.failure(Some(offset), "not a bimanual grasp"))?;
         let baxter = self.baxter(&state.joints, offset)?;
         let mut last = self.failure(Some(offset), NO_INTERSECTION);
+        let mut tally = IntersectionTally::default();
         for batch in 0..2 {
-            let mut candidates = self.intersections(&grasp, kept, state, batch);
+            let mut candidates = self.intersections(&grasp, kept, state, batch, &mut tally);
             nearest_joints_first(&mut candidates, state);
             let tried = self.first_success(candidates, offset, |this, candidate| {
                 this.release_at(&baxter, &grasp, state, candidate, sequence, offset)
@@ -245,7 +237,7 @@ impl<R: Rng> Connector<'_, R> {
                 Err(f) => last = deeper(last, f),
             }
         }
-        Err(self.with_tally(last))
+        Err(with_tally(last, &tally))
     }
 
     /// The closed-chain motion to `candidate`, the release there, and the rest of the search.
@@ -360,6 +352,7 @@ impl<R: Rng> Connector<'_, R> {
         let into_goal =
             sequence.len() == 2 && self.goal.left.is_some() && self.goal.right.is_some();
         let mut last = self.failure(Some(offset), NO_INTERSECTION);
+        let mut tally = IntersectionTally::default();
         for batch in 0..2 {
             let candidates = if into_goal {
                 let (started, motion) = (Instant::now(), self.motion_time);
@@ -374,7 +367,7 @@ impl<R: Rng> Connector<'_, R> {
                     right: Some(grasp.right),
                     ..*state
                 };
-                let found = self.intersections(&grasp, kept, &near, batch);
+                let found = self.intersections(&grasp, kept, &near, batch, &mut tally);
                 found
                     .into_iter()
                     .map(|c| (snap_kept(c, state, kept), None))
@@ -401,7 +394,7 @@ impl<R: Rng> Connector<'_, R> {
                 Err(f) => last = deeper(last, f),
             }
         }
-        Err(self.with_tally(last))
+        Err(with_tally(last, &tally))
     }
 
     /// Intersections for the last closed chain into the goal: the goal itself (batch 0), or
@@ -593,6 +586,15 @@ fn closure_broken(
 }
 
 /// The failure that got further along the sequence (`b` on a tie: the later one).
+/// `failure` with the tally of the poses its step's SampleIntersection tried, when it is
+/// [`NO_INTERSECTION`].
+fn with_tally(mut failure: ConnectFailure, tally: &IntersectionTally) -> ConnectFailure {
+    if failure.reason == NO_INTERSECTION && tally.drawn > 0 {
+        failure.reason = format!("{NO_INTERSECTION} ({tally})");
+    }
+    failure
+}
+
 fn deeper(a: ConnectFailure, b: ConnectFailure) -> ConnectFailure {
     if b.link.unwrap_or(usize::MAX) >= a.link.unwrap_or(usize::MAX) {
         b
@@ -708,8 +710,6 @@ pub(crate) fn reversed<const N: usize>(trajectory: &JointTrajectory<N>) -> Joint
 
 #[cfg(test)]
 mod tests {
-    use nalgebra::Isometry3;
-
     use super::*;
 
     fn state_with(joints: [f64; 2 * ARM_DOF]) -> RegraspState {

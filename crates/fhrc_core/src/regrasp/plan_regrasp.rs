@@ -19,7 +19,7 @@ use super::error::{RegraspError, require_setting};
 use super::grasp_graph::{GraspGraph, GraspNode};
 use super::motion_plan::MotionSettings;
 use super::regrasp_scene::{RegraspScene, RegraspState, arm_of, holding_sides};
-use super::sample_intersection::{IntersectionSettings, IntersectionTally};
+use super::sample_intersection::IntersectionSettings;
 use super::time_parameterisation::{JointTrajectory, TrajectoryPoint};
 use crate::robot::ARM_DOF;
 use crate::stability::Side;
@@ -270,7 +270,6 @@ pub fn plan_regrasp(
             rng: &mut *rng,
             sampling_time: 0.0,
             motion_time: 0.0,
-            tally: IntersectionTally::default(),
         };
         let connected = connector.connect(start, &sequence, 0);
         times.sampling += connector.sampling_time;
