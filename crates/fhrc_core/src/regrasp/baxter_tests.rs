@@ -291,6 +291,7 @@ fn board_held_by_both_grippers_is_lifted_and_turned_stably() {
             grasp,
             start_pose,
             goal_pose,
+            goal_joints: GoalJoints::Any,
         };
         let settings = MotionSettings::default();
         let hold = Some(&board.hold);
@@ -340,6 +341,7 @@ fn unreachable_object_goal_is_an_error_not_a_hang() {
         grasp,
         start_pose,
         goal_pose: Translation3::new(2.0, 0.0, 0.0) * start_pose,
+        goal_joints: GoalJoints::Any,
     };
     let settings = MotionSettings::default();
     let hold = Some(&board.hold);
@@ -526,4 +528,158 @@ proptest::proptest! {
             ),
         }
     }
+}
+
+/// IK solutions of the board at `pose` with `grasp`, valid and holding it, whose joints differ from
+/// `near` by at least `min_change` in some joint (another IK branch).
+fn other_branch(
+    board: &HeldBoard,
+    grasp: &BimanualGrasp,
+    pose: &Isometry3<f64>,
+    near: &BimanualConfiguration,
+    min_change: f64,
+    rng: &mut ChaCha8Rng,
+) -> Option<BimanualConfiguration> {
+    let scene = &board.scene;
+    let (left_target, right_target) = grasp.gripper_targets(pose);
+    let lefts = board.ik.left().solve_many(&left_target, 20, rng).ok()?;
+    let rights = board.ik.right().solve_many(&right_target, 20, rng).ok()?;
+    let mut candidates = lefts
+        .iter()
+        .flat_map(|l| rights.iter().map(move |r| concat(&l.q, &r.q)))
+        .filter(|q| max_joint_step(q, near) >= min_change);
+    candidates.find(|q| {
+        let (left, right) = split(q);
+        let arms = [
+            (scene.chain(Arm::Left), side_of(Arm::Left), &left),
+            (scene.chain(Arm::Right), side_of(Arm::Right), &right),
+        ];
+        scene.bimanual_is_valid(q, Some(pose)) && board.hold.arms_hold(pose, &arms).unwrap()
+    })
+}
+
+#[test]
+fn closed_chain_search_reaches_another_ik_branch_of_the_goal_pose() {
+    let board = held_board();
+    let scene = &board.scene;
+    let mut rng = ChaCha8Rng::seed_from_u64(21);
+    let settings = ClosedChainSettings::default();
+    let (mut searched, mut failures) = (0, Vec::new());
+    for _ in 0..16 {
+        let (grasp, start_pose, start) = stable_bimanual_sample(&board, &mut rng);
+        let goal_pose = Translation3::new(0.0, 0.0, 0.05) * start_pose;
+        let Some(goal) = other_branch(&board, &grasp, &goal_pose, &start, 1.0, &mut rng) else {
+            continue;
+        };
+        let check = |q: &BimanualConfiguration, pose: &Isometry3<f64>| {
+            let (left, right) = split(q);
+            let arms = [
+                (scene.chain(Arm::Left), side_of(Arm::Left), &left),
+                (scene.chain(Arm::Right), side_of(Arm::Right), &right),
+            ];
+            scene.bimanual_is_valid(q, Some(pose)) && board.hold.arms_hold(pose, &arms).unwrap()
+        };
+        let found = search_closed_chain(
+            &board.ik,
+            &grasp,
+            &start,
+            &goal,
+            &settings.search,
+            check,
+            &mut rng,
+        );
+        let path = match found {
+            Ok(path) => path,
+            Err(e) => {
+                failures.push(e);
+                continue;
+            }
+        };
+        assert_eq!((path[0], path[path.len() - 1]), (start, goal));
+        for pair in path.windows(2) {
+            assert!(max_joint_step(&pair[0], &pair[1]) <= 2.0 * settings.search.resolution + 1e-12);
+        }
+        for q in &path {
+            let (left, right) = split(q);
+            let pose = scene.chain(Arm::Left).pose(&left).unwrap() * grasp.left.inverse();
+            let gap = scene
+                .chain(Arm::Right)
+                .pose(&right)
+                .unwrap()
+                .translation
+                .vector
+                - (pose * grasp.right).translation.vector;
+            assert!(gap.norm() < 1e-4, "the chain opens by {} m", gap.norm());
+            assert!(check(q, &pose));
+        }
+        searched += 1;
+    }
+    assert!(searched >= 4, "searched {searched}, failures {failures:?}");
+}
+
+#[test]
+fn an_object_motion_that_must_end_at_another_ik_branch_is_searched_for_and_validates() {
+    let board = held_board();
+    let mut rng = ChaCha8Rng::seed_from_u64(22);
+    let (mut planned, mut failures) = (0, Vec::new());
+    for _ in 0..12 {
+        let (grasp, start_pose, start) = stable_bimanual_sample(&board, &mut rng);
+        let goal_pose = Translation3::new(0.0, 0.0, 0.05) * start_pose;
+        let Some(goal) = other_branch(&board, &grasp, &goal_pose, &start, 1.0, &mut rng) else {
+            continue;
+        };
+        let motion = ObjectMotion {
+            grasp,
+            start_pose,
+            goal_pose,
+            goal_joints: GoalJoints::Required(goal),
+        };
+        let plan = |settings: &MotionSettings, rng: &mut ChaCha8Rng| {
+            let hold = Some(&board.hold);
+            plan_object_motion(
+                &board.scene,
+                &board.ik,
+                &motion,
+                &start,
+                hold,
+                settings,
+                rng,
+            )
+        };
+        let mut straight_only = MotionSettings::default();
+        straight_only.closed_chain.search.enabled = false;
+        let straight = plan(&straight_only, &mut rng);
+        assert!(
+            matches!(
+                straight,
+                Err(RegraspError::OtherGoalJoints { .. }
+                    | RegraspError::JointJump { .. }
+                    | RegraspError::WaypointRejected { .. }
+                    | RegraspError::Unreachable { .. })
+            ),
+            "the straight path reached another IK branch: {straight:?}"
+        );
+        match plan(&MotionSettings::default(), &mut rng) {
+            Ok(motion) => {
+                validate_trajectory(&motion.trajectory, &board_spec(&board, &grasp)).unwrap();
+                let end = motion.trajectory.points.last().unwrap().positions;
+                assert!(max_joint_step(&end, &goal) <= GOAL_JOINTS_TOLERANCE);
+                planned += 1;
+            }
+            Err(e) => failures.push(e),
+        }
+    }
+    assert!(planned >= 3, "planned {planned}, failures {failures:?}");
+}
+
+#[test]
+fn closed_chain_search_settings_refuse_a_bias_beyond_one() {
+    let settings = ClosedChainSearchSettings {
+        goal_bias: 1.5,
+        ..ClosedChainSearchSettings::default()
+    };
+    assert!(matches!(
+        settings.validate(),
+        Err(RegraspError::BadSetting { .. })
+    ));
 }

@@ -8,6 +8,7 @@ use rand::Rng;
 use serde::{Deserialize, Serialize};
 
 use super::baxter_scene::{BimanualConfiguration, concat, split};
+use super::closed_chain_search::ClosedChainSearchSettings;
 use super::error::{RegraspError, require_setting};
 use super::joint_path::JointPath;
 use crate::robot::{ARM_DOF, BimanualGrasp, BimanualIk};
@@ -28,6 +29,9 @@ pub struct ClosedChainSettings {
     /// Largest distance of the right gripper from its grasp along the timed motion between the IK
     /// waypoints (the object placed by the left gripper), m (default 1e-3).
     pub closure_tolerance: f64,
+    /// The search for a closed-chain motion when the straight object path fails
+    /// ([`search_closed_chain`](super::search_closed_chain)).
+    pub search: ClosedChainSearchSettings,
 }
 
 impl Default for ClosedChainSettings {
@@ -38,6 +42,7 @@ impl Default for ClosedChainSettings {
             max_joint_jump: 0.2,
             start_tolerance: 1e-3,
             closure_tolerance: 1e-3,
+            search: ClosedChainSearchSettings::default(),
         }
     }
 }
@@ -55,7 +60,7 @@ impl ClosedChainSettings {
         for (field, value) in fields {
             require_setting(value.is_finite() && value > 0.0, field, value, "> 0")?;
         }
-        Ok(())
+        self.search.validate()
     }
 }
 

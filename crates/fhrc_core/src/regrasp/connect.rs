@@ -20,7 +20,8 @@ use rand::Rng;
 use super::baxter_scene::{BaxterScene, BimanualConfiguration, ObjectPlacement, concat};
 use super::grasp_graph::{GraspGraph, GraspNode, same_placement};
 use super::motion_plan::{
-    ArmMotion, MotionSettings, ObjectMotion, PlannedMotion, plan_arm_motion, plan_object_motion,
+    ArmMotion, GoalJoints, MotionSettings, ObjectMotion, PlannedMotion, plan_arm_motion,
+    plan_object_motion,
 };
 use super::regrasp_scene::{RegraspScene, RegraspState, arm_of};
 use super::sample_intersection::{
@@ -133,6 +134,8 @@ impl<R: Rng> Connector<'_, R> {
             .as_secs_f64();
         let mut settings = self.motion;
         settings.rrt.time_budget = settings.rrt.time_budget.min(left).max(1e-3);
+        let search = &mut settings.closed_chain.search;
+        search.time_budget = search.time_budget.min(left).max(1e-3);
         settings
     }
 
@@ -256,7 +259,8 @@ impl<R: Rng> Connector<'_, R> {
             Side::Right
         };
         let freed = other(kept);
-        let (mut pieces, end) = self.move_object(baxter, grasp, state, candidate, offset)?;
+        let known = GoalJoints::Known(candidate.joints);
+        let (mut pieces, end) = self.move_object(baxter, grasp, state, candidate, known, offset)?;
         if !self.scene.holds(baxter, &end, &[kept]) {
             return Err(self.failure(Some(offset), "the kept gripper cannot hold it alone"));
         }
@@ -272,12 +276,14 @@ impl<R: Rng> Connector<'_, R> {
     }
 
     /// The closed-chain motion from `state` to `candidate`'s object pose; the state it ends in.
+    /// `goal_joints`: what the motion's last joints must be (see [`GoalJoints`]).
     fn move_object(
         &mut self,
         baxter: &BaxterScene,
         grasp: &BimanualGrasp,
         state: &RegraspState,
         candidate: &RegraspState,
+        goal_joints: GoalJoints,
         link: usize,
     ) -> Result<(Vec<Piece>, RegraspState), ConnectFailure> {
         if same_pose(&state.object_pose, &candidate.object_pose) {
@@ -287,6 +293,7 @@ impl<R: Rng> Connector<'_, R> {
             grasp: *grasp,
             start_pose: state.object_pose,
             goal_pose: candidate.object_pose,
+            goal_joints,
         };
         let planned = self.timed_motion(|this| {
             let settings = this.motion_settings();
@@ -435,7 +442,8 @@ impl<R: Rng> Connector<'_, R> {
                 object_pose: pose,
                 ..goal
             };
-            let Ok((pieces, end)) = self.move_object(&baxter, grasp, &goal, &candidate, link)
+            let Ok((pieces, end)) =
+                self.move_object(&baxter, grasp, &goal, &candidate, GoalJoints::Any, link)
             else {
                 continue;
             };
@@ -530,22 +538,11 @@ impl<R: Rng> Connector<'_, R> {
         if let Some(grasp) = self.bimanual_grasp(node) {
             // A closed chain reaches the goal pose; it must also end at the goal's joints.
             let baxter = self.baxter(&state.joints, usize::MAX)?;
-            let (pieces, end) = self
-                .move_object(&baxter, &grasp, state, &goal, usize::MAX)
+            let required = GoalJoints::Required(goal.joints);
+            let (pieces, _) = self
+                .move_object(&baxter, &grasp, state, &goal, required, usize::MAX)
                 .map_err(|f| ConnectFailure { link: None, ..f })?;
-            let close = end
-                .joints
-                .iter()
-                .zip(goal.joints)
-                .all(|(a, b)| (a - b).abs() <= 1e-3);
-            return if close {
-                Ok(pieces)
-            } else {
-                Err(self.failure(
-                    None,
-                    "the closed chain reaches the goal pose in other joints",
-                ))
-            };
+            return Ok(pieces);
         }
         let kept = if node.placement(Side::Left).is_some() {
             Side::Left

@@ -22,7 +22,9 @@ use super::error::RegraspError;
 use super::gravity_hold::GravityHold;
 use super::joint_path::motion_is_valid;
 use super::motion_plan::JointSpace;
-use super::motion_plan::{MotionSettings, ObjectMotion, plan_joint_motion, plan_object_motion};
+use super::motion_plan::{
+    GoalJoints, MotionSettings, ObjectMotion, plan_joint_motion, plan_object_motion,
+};
 use super::plan_regrasp::GripperEvent;
 use super::time_parameterisation::{JointTrajectory, TrajectoryPoint, time_parameterise};
 use crate::graph::{ArmContact, ArmState, Candidate};
@@ -559,6 +561,7 @@ fn carry(
         grasp: BimanualGrasp { left, right },
         start_pose: from.object_pose,
         goal_pose: to.object_pose,
+        goal_joints: GoalJoints::Required(full_joints(to)),
     };
     let baxter = scene.baxter(true, true, &start);
     let planned = match plan_object_motion(
@@ -573,19 +576,6 @@ fn carry(
         Ok(p) => p,
         Err(e) => return Ok(infeasible(&format!("carrying the object: {e}"))),
     };
-    let goal = full_joints(to);
-    let end = planned.trajectory.points.last().map(|p| p.positions);
-    let off = end.map_or(f64::INFINITY, |e| {
-        e.iter()
-            .zip(goal)
-            .map(|(a, b)| (a - b).abs())
-            .fold(0.0, f64::max)
-    });
-    if off > 1e-3 {
-        return Ok(infeasible(&format!(
-            "carrying the object ends {off:.3} rad from the next configuration's joints"
-        )));
-    }
     Ok(TransitionOutcome::Planned(TransitionMotion {
         trajectory: planned.trajectory,
         events: Vec::new(),

@@ -82,6 +82,22 @@ pub enum RegraspError {
         /// The larger of the two grippers' position errors, m.
         error: f64,
     },
+    /// Closed-chain motion: the object path reaches the goal pose in other joints than the goal's.
+    #[error("the closed chain reaches the goal pose {off:.3} rad from the goal's joints")]
+    OtherGoalJoints {
+        /// The largest difference of a joint, rad.
+        off: f64,
+    },
+    /// Closed-chain motion: the straight object path failed, and so did the search around it.
+    #[error(
+        "the straight object path failed ({straight}), and the closed-chain search: {searched}"
+    )]
+    ClosedChainSearch {
+        /// Why the straight path failed.
+        straight: String,
+        /// Why the search failed.
+        searched: String,
+    },
     /// PlanRegrasp: the grasp graph has no sequence from the start grasp to the goal grasp (left,
     /// or left after removing failing links).
     #[error("no grasp sequence from the start grasp to the goal grasp")]

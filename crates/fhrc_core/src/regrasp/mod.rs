@@ -9,7 +9,9 @@
 //!   velocity and acceleration limits, sampled for a 100 Hz follower, stopping at each waypoint;
 //!   [`time_parameterise_smooth`] for dense paths on a smooth curve, without stops.
 //! - [`object_pose_path`] and [`follow_object_path`]: closed-chain motion of an object held by
-//!   both grippers, followed by bimanual IK; [`GravityHold`] keeps it stable under gravity.
+//!   both grippers, followed by bimanual IK; [`GravityHold`] keeps it stable under gravity;
+//!   [`search_closed_chain`] searches for one (RRT-Connect projected onto the closed chain) where
+//!   the straight object path fails.
 //! - [`BaxterScene`], [`plan_arm_motion`], [`plan_bimanual_motion`], [`plan_object_motion`]: the
 //!   above for Baxter, searched against padded obstacles ([`padded_environment`],
 //!   [`BaxterScene::with_search_checker`]) and the timed trajectory verified against the exact ones.
@@ -27,6 +29,7 @@
 
 mod baxter_scene;
 mod closed_chain;
+mod closed_chain_search;
 mod connect;
 mod contact_transition;
 mod error;
@@ -54,6 +57,7 @@ pub use baxter_scene::{
     BaxterScene, BimanualConfiguration, ObjectPlacement, concat, padded_environment, side_of, split,
 };
 pub use closed_chain::{ClosedChainSettings, follow_object_path, object_pose_path};
+pub use closed_chain_search::{ClosedChainSearchSettings, search_closed_chain};
 pub use connect::GripperAction;
 pub use contact_transition::{
     ContactTransitionScene, ContactTransitionSettings, NEUTRAL_ARM, TransitionMotion,
@@ -68,8 +72,8 @@ pub use joint_path::{
     path_length, subdivisions,
 };
 pub use motion_plan::{
-    ArmMotion, JointSpace, MotionSettings, ObjectMotion, PlannedMotion, plan_arm_motion,
-    plan_bimanual_motion, plan_joint_motion, plan_object_motion,
+    ArmMotion, GOAL_JOINTS_TOLERANCE, GoalJoints, JointSpace, MotionSettings, ObjectMotion,
+    PlannedMotion, plan_arm_motion, plan_bimanual_motion, plan_joint_motion, plan_object_motion,
 };
 pub use plan_regrasp::{
     GripperEvent, HeldGrasps, RegraspPhase, RegraspPlan, RegraspSettings, RegraspTimes,

@@ -8,9 +8,10 @@ use serde::{Deserialize, Serialize};
 
 use super::baxter_scene::{BaxterScene, BimanualConfiguration, ObjectPlacement, side_of, split};
 use super::closed_chain::{ClosedChainSettings, follow_object_path, object_pose_path};
+use super::closed_chain_search::search_closed_chain;
 use super::error::{RegraspError, require_setting};
 use super::gravity_hold::GravityHold;
-use super::joint_path::{JointPath, motion_is_valid};
+use super::joint_path::{JointPath, max_joint_step, motion_is_valid};
 use super::rrt_connect::{JointBounds, RrtSettings, rrt_connect};
 use super::shortcut::{ShortcutSettings, shortcut, simplify};
 use super::smooth_timing::time_parameterise_smooth;
@@ -239,6 +240,43 @@ pub struct ObjectMotion {
     pub start_pose: Isometry3<f64>,
     /// The object's pose at the goal.
     pub goal_pose: Isometry3<f64>,
+    /// What the motion's last joints must be.
+    pub goal_joints: GoalJoints,
+}
+
+/// The joints a closed-chain motion ends at (the arms are redundant: many hold the object at
+/// its goal pose).
+#[derive(Debug, Clone, Copy, PartialEq)]
+pub enum GoalJoints {
+    /// Any: only the straight object path is tried.
+    Any,
+    /// Any, and these hold the object at the goal pose (an IK solution there): the closed-chain
+    /// search ends at them when the straight path fails.
+    Known(BimanualConfiguration),
+    /// These (within [`GOAL_JOINTS_TOLERANCE`]): a straight path that ends elsewhere has failed,
+    /// and the search ends at them.
+    Required(BimanualConfiguration),
+}
+
+/// How far (rad, any joint) a closed-chain motion may end from [`GoalJoints::Required`] joints.
+pub const GOAL_JOINTS_TOLERANCE: f64 = 1e-3;
+
+impl GoalJoints {
+    fn search_goal(&self) -> Option<BimanualConfiguration> {
+        match self {
+            Self::Any => None,
+            Self::Known(q) | Self::Required(q) => Some(*q),
+        }
+    }
+
+    /// Why a path ending at `end` does not end where it must, if it does not.
+    fn missed_by(&self, end: &BimanualConfiguration) -> Option<RegraspError> {
+        let Self::Required(goal) = self else {
+            return None;
+        };
+        let off = max_joint_step(end, goal);
+        (off > GOAL_JOINTS_TOLERANCE).then_some(RegraspError::OtherGoalJoints { off })
+    }
 }
 
 /// MotionPlan for an object held by both grippers (thesis §5.2.4, closed chain): the object's pose
@@ -257,23 +295,24 @@ pub fn plan_object_motion(
     rng: &mut impl Rng,
 ) -> Result<PlannedMotion<{ 2 * ARM_DOF }>, RegraspError> {
     settings.validate()?;
-    let poses = object_pose_path(
-        &motion.start_pose,
-        &motion.goal_pose,
-        &settings.closed_chain,
-    )?;
-    let check = |q: &BimanualConfiguration, pose: &Isometry3<f64>| {
+    let mut check = |q: &BimanualConfiguration, pose: &Isometry3<f64>| {
         scene.bimanual_is_valid(q, Some(pose)) && holds(scene, hold, q, pose)
     };
-    let path = follow_object_path(
-        ik,
-        &motion.grasp,
-        &poses,
-        start,
-        &settings.closed_chain,
-        check,
-        rng,
-    )?;
+    let straight = follow_straight(ik, motion, start, settings, &mut check, rng).and_then(|path| {
+        let end = path.last().copied().unwrap_or(*start);
+        motion.goal_joints.missed_by(&end).map_or(Ok(path), Err)
+    });
+    let path = match straight {
+        Ok(path) => path,
+        Err(straight) => match motion.goal_joints.search_goal() {
+            Some(goal) if settings.closed_chain.search.enabled => {
+                let search = &settings.closed_chain.search;
+                search_closed_chain(ik, &motion.grasp, start, &goal, search, &mut check, rng)
+                    .map_err(|searched| searched_after(straight, searched))?
+            }
+            _ => return Err(straight),
+        },
+    };
     let exact = |q: &BimanualConfiguration, pose: &Isometry3<f64>| {
         scene.bimanual_is_valid_exact(q, Some(pose)) && holds(scene, hold, q, pose)
     };
@@ -344,6 +383,28 @@ fn check_closed_chain(
     match rejected_at(trajectory, settings.verify_resolution, &mut valid) {
         Some(time) => Err(RegraspError::TrajectoryRejected { time }),
         None => Ok(()),
+    }
+}
+
+/// The straight object pose path from the start pose to the goal pose, followed by bimanual IK.
+fn follow_straight(
+    ik: &BimanualIk<ARM_DOF>,
+    motion: &ObjectMotion,
+    start: &BimanualConfiguration,
+    settings: &MotionSettings,
+    check: impl FnMut(&BimanualConfiguration, &Isometry3<f64>) -> bool,
+    rng: &mut impl Rng,
+) -> Result<JointPath<{ 2 * ARM_DOF }>, RegraspError> {
+    let chain = &settings.closed_chain;
+    let poses = object_pose_path(&motion.start_pose, &motion.goal_pose, chain)?;
+    follow_object_path(ik, &motion.grasp, &poses, start, chain, check, rng)
+}
+
+/// The search's failure, saying that the straight path failed first.
+fn searched_after(straight: RegraspError, searched: RegraspError) -> RegraspError {
+    RegraspError::ClosedChainSearch {
+        straight: straight.to_string(),
+        searched: searched.to_string(),
     }
 }
 
