@@ -282,7 +282,10 @@ impl GoalJoints {
 /// MotionPlan for an object held by both grippers (thesis §5.2.4, closed chain): the object's pose
 /// path ([`object_pose_path`]) followed by bimanual IK ([`follow_object_path`]), every waypoint
 /// collision-free with the object attached and, when `hold` is given, the object stable under
-/// gravity; then timed, without stops ([`time_parameterise_smooth`]) or stopping at each waypoint
+/// gravity. When that straight path fails (or ends in other joints than
+/// [`GoalJoints::Required`] ones) and the goal's joints are known, the closed-chain search
+/// ([`search_closed_chain`](super::search_closed_chain), the thesis' "project onto the
+/// constraint") looks for a path to them under the same checks. The path is then timed, without stops ([`time_parameterise_smooth`]) or stopping at each waypoint
 /// ([`time_parameterise`]), whichever is faster and whose timed motion passes the exact check at
 /// `settings.verify_resolution`, with the right gripper within `closure_tolerance` of its grasp.
 pub fn plan_object_motion(
