@@ -18,7 +18,7 @@ use serde::{Deserialize, Serialize};
 use super::baxter_scene::{BimanualConfiguration, concat, split};
 use super::error::{RegraspError, require_setting};
 use super::joint_path::{JointPath, distance, max_joint_step};
-use super::rrt_connect::JointBounds;
+use super::rrt_connect::{JointBounds, Tree};
 use crate::robot::{ARM_DOF, BimanualGrasp, BimanualIk, IkSettings, IkSolver};
 
 /// Settings of [`search_closed_chain`]. Serde type with defaults; unknown keys are errors.
@@ -142,55 +142,6 @@ impl<'a> Projection<'a> {
     }
 }
 
-/// A tree of configurations on the closed chain.
-struct Tree {
-    nodes: Vec<BimanualConfiguration>,
-    parents: Vec<usize>,
-}
-
-impl Tree {
-    fn new(root: BimanualConfiguration) -> Self {
-        Self {
-            nodes: vec![root],
-            parents: vec![0],
-        }
-    }
-
-    fn nearest(&self, q: &BimanualConfiguration) -> usize {
-        let squared = |n: &BimanualConfiguration| {
-            (0..2 * ARM_DOF)
-                .map(|i| (n[i] - q[i]) * (n[i] - q[i]))
-                .sum::<f64>()
-        };
-        (0..self.nodes.len())
-            .min_by(|&a, &b| squared(&self.nodes[a]).total_cmp(&squared(&self.nodes[b])))
-            .unwrap_or(0)
-    }
-
-    /// Appends `chain`, each node the child of the one before it, the first a child of `parent`;
-    /// the index of the last node (`parent` when `chain` is empty).
-    fn append(&mut self, parent: usize, chain: &[BimanualConfiguration]) -> usize {
-        let mut last = parent;
-        for q in chain {
-            self.nodes.push(*q);
-            self.parents.push(last);
-            last = self.nodes.len() - 1;
-        }
-        last
-    }
-
-    /// The nodes from the root to `node`.
-    fn path_to(&self, mut node: usize) -> JointPath<{ 2 * ARM_DOF }> {
-        let mut path = vec![self.nodes[node]];
-        while node != 0 {
-            node = self.parents[node];
-            path.push(self.nodes[node]);
-        }
-        path.reverse();
-        path
-    }
-}
-
 /// What a steer did.
 struct Steered {
     /// The configurations reached, in order, `from` excluded.
@@ -273,6 +224,16 @@ impl<C: FnMut(&BimanualConfiguration, &Isometry3<f64>) -> bool> Search<'_, C> {
         }
         path
     }
+}
+
+/// Appends `chain` to `tree`, each node the child of the one before it, the first a child of
+/// `parent`; the index of the last node (`parent` when `chain` is empty).
+fn append(
+    tree: &mut Tree<{ 2 * ARM_DOF }>,
+    parent: usize,
+    chain: &[BimanualConfiguration],
+) -> usize {
+    chain.iter().fold(parent, |last, q| tree.add(*q, last))
 }
 
 fn path_length(path: &[BimanualConfiguration]) -> f64 {
@@ -367,17 +328,16 @@ fn grow_trees<C: FnMut(&BimanualConfiguration, &Isometry3<f64>) -> bool>(
         let from = a.nodes[near];
         let extended = search.steer(&from, &sample, settings.step_size, rng);
         if !extended.chain.is_empty() {
-            let new = a.append(near, &extended.chain);
+            let new = append(&mut a, near, &extended.chain);
             let target = a.nodes[new];
             let b_near = b.nearest(&target);
             let b_from = b.nodes[b_near];
             let connected = search.steer(&b_from, &target, f64::INFINITY, rng);
-            let b_new = b.append(b_near, &connected.chain);
+            let b_new = append(&mut b, b_near, &connected.chain);
             if connected.reached {
-                let (to_a, mut to_b) = (a.path_to(new), b.path_to(b_new));
-                to_b.reverse();
-                let mut path = to_a;
-                path.extend(to_b);
+                let mut path = a.to_root(new);
+                path.reverse();
+                path.extend(b.to_root(b_new));
                 if !a_is_start {
                     path.reverse();
                 }

@@ -108,10 +108,10 @@ pub struct RrtPath<const N: usize> {
     pub nodes: usize,
 }
 
-/// A tree of configurations rooted at the start or the goal.
+/// A tree of configurations rooted at the start or the goal (also the closed-chain search's).
 #[derive(Debug, Clone)]
-struct Tree<const N: usize> {
-    nodes: Vec<[f64; N]>,
+pub(crate) struct Tree<const N: usize> {
+    pub(crate) nodes: Vec<[f64; N]>,
     parents: Vec<usize>,
 }
 
@@ -127,7 +127,7 @@ enum Extension {
 }
 
 impl<const N: usize> Tree<N> {
-    fn new(root: [f64; N]) -> Self {
+    pub(crate) fn new(root: [f64; N]) -> Self {
         Self {
             nodes: vec![root],
             parents: vec![0],
@@ -136,7 +136,7 @@ impl<const N: usize> Tree<N> {
 
     /// The node closest to `q` (linear scan: O(nodes x N), fast enough for the few thousand
     /// nodes a query grows).
-    fn nearest(&self, q: &[f64; N]) -> usize {
+    pub(crate) fn nearest(&self, q: &[f64; N]) -> usize {
         let squared = |n: &[f64; N]| (0..N).map(|i| (n[i] - q[i]) * (n[i] - q[i])).sum::<f64>();
         let mut best = (0, f64::INFINITY);
         for (index, node) in self.nodes.iter().enumerate() {
@@ -148,14 +148,14 @@ impl<const N: usize> Tree<N> {
         best.0
     }
 
-    fn add(&mut self, q: [f64; N], parent: usize) -> usize {
+    pub(crate) fn add(&mut self, q: [f64; N], parent: usize) -> usize {
         self.nodes.push(q);
         self.parents.push(parent);
         self.nodes.len() - 1
     }
 
     /// The configurations from node `index` back to the root.
-    fn to_root(&self, mut index: usize) -> JointPath<N> {
+    pub(crate) fn to_root(&self, mut index: usize) -> JointPath<N> {
         let mut path = vec![self.nodes[index]];
         while index != 0 {
             index = self.parents[index];
