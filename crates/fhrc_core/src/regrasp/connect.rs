@@ -25,7 +25,8 @@ use super::motion_plan::{
 };
 use super::regrasp_scene::{RegraspScene, RegraspState, arm_of};
 use super::sample_intersection::{
-    IntersectionSettings, IntersectionTally, sample_intersection, sample_object_pose,
+    IntersectionSettings, IntersectionTally, intersection_at, sample_intersection,
+    sample_object_pose,
 };
 use super::time_parameterisation::{JointTrajectory, TrajectoryPoint};
 use crate::robot::{ARM_DOF, Arm, BimanualGrasp};
@@ -406,6 +407,9 @@ impl<R: Rng> Connector<'_, R> {
 
     /// Intersections for the last closed chain into the goal: the goal itself (batch 0), or
     /// poses near it reached backwards from the goal, each with the reversed motion into the goal.
+    /// A pose the straight object path does not reach is searched for (the closed-chain search)
+    /// when its IK solution from the goal's joints is collision-free and held by the kept gripper
+    /// alone.
     #[allow(clippy::type_complexity)]
     fn goal_intersections(
         &mut self,
@@ -442,9 +446,16 @@ impl<R: Rng> Connector<'_, R> {
                 object_pose: pose,
                 ..goal
             };
-            let Ok((pieces, end)) =
-                self.move_object(&baxter, grasp, &goal, &candidate, GoalJoints::Any, link)
-            else {
+            let moved = self
+                .move_object(&baxter, grasp, &goal, &candidate, GoalJoints::Any, link)
+                .or_else(|f| {
+                    let solved =
+                        intersection_at(self.scene, &baxter, grasp, kept, &goal, &pose, self.rng)
+                            .map_err(|_| f)?;
+                    let known = GoalJoints::Known(solved.joints);
+                    self.move_object(&baxter, grasp, &goal, &candidate, known, link)
+                });
+            let Ok((pieces, end)) = moved else {
                 continue;
             };
             if !self.scene.holds(&baxter, &end, &[kept]) {

@@ -188,7 +188,7 @@ impl std::fmt::Display for IntersectionTally {
 
 /// Why one pose is not an intersection.
 #[derive(Debug, Clone, Copy, PartialEq, Eq)]
-enum Miss {
+pub(crate) enum Miss {
     Unreachable,
     Colliding,
     NotHeld,
@@ -263,7 +263,7 @@ pub fn sample_intersection(
 
 /// The configuration holding `grasp` at `pose` by IK seeded with `near`, if collision-free and
 /// stable with `kept` alone; else why not.
-fn intersection_at(
+pub(crate) fn intersection_at(
     scene: &RegraspScene,
     baxter: &BaxterScene,
     grasp: &BimanualGrasp,
