@@ -540,7 +540,6 @@ fn other_branch(
     min_change: f64,
     rng: &mut ChaCha8Rng,
 ) -> Option<BimanualConfiguration> {
-    let scene = &board.scene;
     let (left_target, right_target) = grasp.gripper_targets(pose);
     let lefts = board.ik.left().solve_many(&left_target, 20, rng).ok()?;
     let rights = board.ik.right().solve_many(&right_target, 20, rng).ok()?;
@@ -548,14 +547,18 @@ fn other_branch(
         .iter()
         .flat_map(|l| rights.iter().map(move |r| concat(&l.q, &r.q)))
         .filter(|q| max_joint_step(q, near) >= min_change);
-    candidates.find(|q| {
-        let (left, right) = split(q);
-        let arms = [
-            (scene.chain(Arm::Left), side_of(Arm::Left), &left),
-            (scene.chain(Arm::Right), side_of(Arm::Right), &right),
-        ];
-        scene.bimanual_is_valid(q, Some(pose)) && board.hold.arms_hold(pose, &arms).unwrap()
-    })
+    candidates.find(|q| held_by_both(board, q, pose))
+}
+
+/// Whether `q` is collision-free with the board at `pose` and both grippers hold it there.
+fn held_by_both(board: &HeldBoard, q: &BimanualConfiguration, pose: &Isometry3<f64>) -> bool {
+    let scene = &board.scene;
+    let (left, right) = split(q);
+    let arms = [
+        (scene.chain(Arm::Left), side_of(Arm::Left), &left),
+        (scene.chain(Arm::Right), side_of(Arm::Right), &right),
+    ];
+    scene.bimanual_is_valid(q, Some(pose)) && board.hold.arms_hold(pose, &arms).unwrap()
 }
 
 #[test]
@@ -571,14 +574,8 @@ fn closed_chain_search_reaches_another_ik_branch_of_the_goal_pose() {
         let Some(goal) = other_branch(&board, &grasp, &goal_pose, &start, 1.0, &mut rng) else {
             continue;
         };
-        let check = |q: &BimanualConfiguration, pose: &Isometry3<f64>| {
-            let (left, right) = split(q);
-            let arms = [
-                (scene.chain(Arm::Left), side_of(Arm::Left), &left),
-                (scene.chain(Arm::Right), side_of(Arm::Right), &right),
-            ];
-            scene.bimanual_is_valid(q, Some(pose)) && board.hold.arms_hold(pose, &arms).unwrap()
-        };
+        let check =
+            |q: &BimanualConfiguration, pose: &Isometry3<f64>| held_by_both(&board, q, pose);
         let found = search_closed_chain(
             &board.ik,
             &grasp,
