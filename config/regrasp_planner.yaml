@@ -4,6 +4,7 @@ regrasp:                     # fhrc_core::regrasp::RegraspSettings: a request's 
   time_budget: 10.0          # s, the whole regrasp
   gripper_time: 0.5          # s the robot stays still while a gripper opens or closes
   min_gripper_separation: 0.15   # m between the grippers of a bimanual grasp
+  intermediate_grasps: 6     # gripper placements per gripper sampled on a box's edges for the grasp graph (Fig. 5.6's g')
   intersection:
     samples: 20              # k of SampleIntersection (thesis 5.3)
     max_draws: 1000          # object poses drawn at most per SampleIntersection

@@ -21,8 +21,11 @@ use super::motion_plan::MotionSettings;
 use super::regrasp_scene::{RegraspScene, RegraspState, arm_of, holding_sides};
 use super::sample_intersection::IntersectionSettings;
 use super::time_parameterisation::{JointTrajectory, TrajectoryPoint};
+use crate::experiments::{EdgeGraspSettings, sample_edge_grasp};
 use crate::robot::ARM_DOF;
 use crate::stability::Side;
+use crate::task::ObjectDescription;
+use crate::task::patterns::Board;
 
 /// Settings of [`plan_regrasp`]. Serde type with defaults; unknown keys are errors.
 #[derive(Debug, Clone, Copy, PartialEq, Serialize, Deserialize)]
@@ -44,6 +47,13 @@ pub struct RegraspSettings {
     /// Largest distance of a start or goal gripper from its grasp at the object pose, m
     /// (default 1e-3).
     pub grasp_tolerance: f64,
+    /// Gripper placements sampled per gripper besides the start's and goal's (Algorithm 1,
+    /// PlanRegrasp line 1, "sample grasps and build the grasp graph"; thesis Fig. 5.6's `g'`;
+    /// default 6): edge grasps on a box object ([`sample_edge_grasp`]), none on other shapes.
+    /// A grasp sequence goes through them when the shorter ones have failed.
+    pub intermediate_grasps: usize,
+    /// Where the intermediate grasps sit on the box's edges.
+    pub edge: EdgeGraspSettings,
 }
 
 impl Default for RegraspSettings {
@@ -56,6 +66,8 @@ impl Default for RegraspSettings {
             gripper_time: 0.5,
             min_gripper_separation: 0.15,
             grasp_tolerance: 1e-3,
+            intermediate_grasps: 6,
+            edge: EdgeGraspSettings::default(),
         }
     }
 }
@@ -240,7 +252,8 @@ pub fn plan_regrasp(
     check_state(scene, goal, settings, RegraspError::GoalInvalid)?;
     let budget = Duration::from_secs_f64(settings.time_budget);
     let deadline = started + budget;
-    let mut graph = build_graph(start, goal, settings.min_gripper_separation);
+    let intermediate = intermediate_placements(scene.object(), settings, rng)?;
+    let mut graph = build_graph(start, goal, &intermediate, settings.min_gripper_separation);
     let (from, to) = match (
         graph.node_of(start.left.as_ref(), start.right.as_ref()),
         graph.node_of(goal.left.as_ref(), goal.right.as_ref()),
@@ -321,11 +334,44 @@ fn grasps_of(graph: &GraspGraph, node: GraspNode) -> HeldGrasps {
     (at(Side::Left), at(Side::Right))
 }
 
-/// The grasp graph of the start's and the goal's grasps (Algorithm 1, PlanRegrasp line 1).
-fn build_graph(start: &RegraspState, goal: &RegraspState, separation: f64) -> GraspGraph {
+/// Gripper placements for the grasp graph besides the start's and goal's (Algorithm 1,
+/// PlanRegrasp line 1): `intermediate_grasps` edge grasps per gripper drawn by
+/// [`sample_edge_grasp`] when the object is a box board, none otherwise. `[left, right]`.
+/// [`RegraspError::BadInput`] when the edge settings do not fit the board.
+fn intermediate_placements(
+    object: &ObjectDescription,
+    settings: &RegraspSettings,
+    rng: &mut impl Rng,
+) -> Result<[Vec<Isometry3<f64>>; 2], RegraspError> {
+    let Ok(board) = Board::from_object(object) else {
+        return Ok([Vec::new(), Vec::new()]);
+    };
+    let mut side = || {
+        (0..settings.intermediate_grasps)
+            .map(|_| sample_edge_grasp(&board, &settings.edge, rng).map(|g| g.pose))
+            .collect::<Result<Vec<_>, _>>()
+            .map_err(|e| RegraspError::BadInput {
+                what: "intermediate grasps".into(),
+                reason: e.to_string(),
+            })
+    };
+    Ok([side()?, side()?])
+}
+
+/// The grasp graph (thesis Fig. 5.6) over the start's, the goal's and the `intermediate`
+/// (`[left, right]`) gripper placements, a bimanual grasp kept when its grippers are at least
+/// `separation` apart.
+fn build_graph(
+    start: &RegraspState,
+    goal: &RegraspState,
+    intermediate: &[Vec<Isometry3<f64>>; 2],
+    separation: f64,
+) -> GraspGraph {
     let placements = |side| {
         let mut found: Vec<Isometry3<f64>> = Vec::new();
-        for pose in [start.grasp(side), goal.grasp(side)].into_iter().flatten() {
+        let extra = &intermediate[usize::from(side == Side::Right)];
+        let given = [start.grasp(side), goal.grasp(side)].into_iter().flatten();
+        for pose in given.chain(extra.iter().copied()) {
             if !found
                 .iter()
                 .any(|p| super::grasp_graph::same_placement(p, &pose))
@@ -444,5 +490,115 @@ fn assemble(start: &RegraspState, pieces: Vec<Piece>, settings: &RegraspSettings
         waypoints,
         attempts: 0,
         times: RegraspTimes::default(),
+    }
+}
+
+#[cfg(test)]
+mod tests {
+    use nalgebra::{Point3, Vector3};
+    use rand::SeedableRng;
+    use rand_chacha::ChaCha8Rng;
+
+    use super::super::grasp_graph::same_placement;
+    use super::*;
+    use crate::task::ObjectShape;
+
+    fn object(shape: ObjectShape) -> ObjectDescription {
+        ObjectDescription {
+            name: "board".into(),
+            shape,
+            mass: 0.2,
+            centre_of_mass: Point3::origin(),
+            friction: 0.5,
+        }
+    }
+
+    fn board() -> ObjectDescription {
+        object(ObjectShape::Box {
+            size: Vector3::new(0.6, 0.4, 0.02),
+        })
+    }
+
+    fn state(left: Isometry3<f64>, right: Isometry3<f64>) -> RegraspState {
+        RegraspState {
+            object_pose: Isometry3::identity(),
+            joints: [0.0; 2 * ARM_DOF],
+            left: Some(left),
+            right: Some(right),
+        }
+    }
+
+    #[test]
+    fn intermediate_grasps_lie_on_a_box_and_there_are_none_on_a_cylinder() {
+        let mut rng = ChaCha8Rng::seed_from_u64(3);
+        let settings = RegraspSettings::default();
+        let [left, right] = intermediate_placements(&board(), &settings, &mut rng).unwrap();
+        assert_eq!((left.len(), right.len()), (6, 6));
+        for grasp in left.iter().chain(&right) {
+            let p = grasp.translation.vector;
+            assert!(
+                p.x.abs() < 0.3 && p.y.abs() < 0.2 && p.z.abs() < 1e-12,
+                "{p}"
+            );
+            // The palm (gripper +z) faces into the board.
+            let z = grasp.rotation * Vector3::z();
+            assert!(z.dot(&p) < 0.0, "{p} {z}");
+        }
+        let cylinder = object(ObjectShape::Cylinder {
+            radius: 0.2,
+            height: 0.02,
+        });
+        let [left, right] = intermediate_placements(&cylinder, &settings, &mut rng).unwrap();
+        assert!(left.is_empty() && right.is_empty());
+    }
+
+    #[test]
+    fn a_regrasp_whose_direct_links_fail_goes_through_an_intermediate_grasp() {
+        let at = |x: f64, y: f64| Isometry3::translation(x, y, 0.0);
+        let start = state(at(-0.28, 0.0), at(0.28, 0.0));
+        let goal = state(at(-0.28, 0.0), at(0.0, 0.18));
+        let intermediate = [vec![at(0.0, -0.18)], vec![at(0.1, -0.18)]];
+        let mut graph = build_graph(&start, &goal, &intermediate, 0.15);
+        let node = |g: &GraspGraph, s: &RegraspState| {
+            g.node_of(s.left.as_ref(), s.right.as_ref()).unwrap()
+        };
+        let (from, to) = (node(&graph, &start), node(&graph, &goal));
+        let direct = graph.shortest_sequence(from, to).unwrap();
+        assert_eq!(direct.len(), 3, "{direct:?}");
+        // The left gripper cannot keep the object while the right one lets go.
+        assert!(graph.remove_link(direct[0], direct[1]));
+        let detour = graph.shortest_sequence(from, to).unwrap();
+        assert_eq!(detour.len(), 7, "{detour:?}");
+        let through = graph.placements(Side::Left)[detour[2].placement(Side::Left).unwrap()];
+        assert!(same_placement(&through, &at(0.0, -0.18)), "{detour:?}");
+        // Without intermediate grasps there is no other way.
+        let mut bare = build_graph(&start, &goal, &[Vec::new(), Vec::new()], 0.15);
+        let (from, to) = (node(&bare, &start), node(&bare, &goal));
+        let direct = bare.shortest_sequence(from, to).unwrap();
+        bare.remove_link(direct[0], direct[1]);
+        assert_eq!(bare.shortest_sequence(from, to), None);
+    }
+
+    #[test]
+    fn bad_edge_settings_for_intermediate_grasps_are_refused() {
+        let settings = RegraspSettings {
+            edge: EdgeGraspSettings {
+                corner_margin: 0.5,
+                ..EdgeGraspSettings::default()
+            },
+            ..RegraspSettings::default()
+        };
+        let mut rng = ChaCha8Rng::seed_from_u64(3);
+        let refused = intermediate_placements(&board(), &settings, &mut rng);
+        assert!(
+            matches!(refused, Err(RegraspError::BadInput { .. })),
+            "{refused:?}"
+        );
+        // With no intermediate grasps wanted nothing is drawn, so nothing is refused.
+        let none = RegraspSettings {
+            intermediate_grasps: 0,
+            ..settings
+        };
+        assert!(intermediate_placements(&board(), &none, &mut rng).is_ok());
     }
 }
