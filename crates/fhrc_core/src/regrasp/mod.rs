@@ -76,8 +76,8 @@ pub use motion_plan::{
     PlannedMotion, plan_arm_motion, plan_bimanual_motion, plan_joint_motion, plan_object_motion,
 };
 pub use plan_regrasp::{
-    GripperEvent, HeldGrasps, RegraspPhase, RegraspPlan, RegraspSettings, RegraspTimes,
-    plan_regrasp,
+    GripperEvent, HeldGrasps, MAX_INTERMEDIATE_GRASPS, RegraspPhase, RegraspPlan, RegraspSettings,
+    RegraspTimes, plan_regrasp,
 };
 pub use regrasp_scene::{RegraspScene, RegraspState};
 pub use rrt_connect::{JointBounds, RrtPath, RrtSettings, rrt_connect};

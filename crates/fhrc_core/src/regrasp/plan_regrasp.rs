@@ -56,6 +56,10 @@ pub struct RegraspSettings {
     pub edge: EdgeGraspSettings,
 }
 
+/// The most intermediate grasps per gripper: the grasp graph has about their square of bimanual
+/// nodes.
+pub const MAX_INTERMEDIATE_GRASPS: usize = 50;
+
 impl Default for RegraspSettings {
     fn default() -> Self {
         Self {
@@ -92,6 +96,12 @@ impl RegraspSettings {
             "max_attempts",
             self.max_attempts as f64,
             ">= 1",
+        )?;
+        require_setting(
+            self.intermediate_grasps <= MAX_INTERMEDIATE_GRASPS,
+            "intermediate_grasps",
+            self.intermediate_grasps as f64,
+            "<= 50 per gripper",
         )?;
         require_setting(
             positive(self.time_budget),
@@ -577,6 +587,18 @@ mod tests {
         let direct = bare.shortest_sequence(from, to).unwrap();
         bare.remove_link(direct[0], direct[1]);
         assert_eq!(bare.shortest_sequence(from, to), None);
+    }
+
+    #[test]
+    fn too_many_intermediate_grasps_are_refused() {
+        let settings = RegraspSettings {
+            intermediate_grasps: MAX_INTERMEDIATE_GRASPS + 1,
+            ..RegraspSettings::default()
+        };
+        assert!(matches!(
+            settings.validate(),
+            Err(RegraspError::BadSetting { .. })
+        ));
     }
 
     #[test]
