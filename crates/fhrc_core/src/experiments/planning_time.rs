@@ -52,12 +52,16 @@ pub const LIGHT_MASS: f64 = 0.05;
 /// tasks of 5) before a sequence whose every transition is planned.
 pub const MAX_SEARCHES: usize = 50;
 
-/// The default time budget of one regrasp, s (regrasp_planner's default).
-pub const REGRASP_BUDGET: f64 = 10.0;
+/// The default time budget of one regrasp, s: three times regrasp_planner's 10 s. A heavy regrasp
+/// cut off at 10 s removes its links and the task searches on through other configurations, whose
+/// regrasps fail as well: with 10 s and 120 s per task, 14 of 15 heavy tasks planned (5 per family,
+/// seed 1) and the run took 7 min 16 s; with 30 s and 300 s, 15 of 15 in 7 min 20 s.
+pub const REGRASP_BUDGET: f64 = 30.0;
 
-/// The default time for all the regrasps of one task, s: the plan service's default time limit
-/// (the thesis spent 86 to 314 s per heavy task, table 5.2's sums).
-pub const TASK_BUDGET: f64 = 120.0;
+/// The default time for all the regrasps of one task, s: the thesis spent 86 to 314 s per heavy
+/// task (table 5.2's sums; 299 s in Connect on random puncturing). The plan service's default time
+/// limit is 120 s.
+pub const TASK_BUDGET: f64 = 300.0;
 
 /// Table 5.2's numbers for one family and object weight, s: mean (standard deviation).
 #[derive(Debug, Clone, Copy, PartialEq, Serialize, Deserialize)]
