@@ -238,7 +238,8 @@ fn phase(
 
 /// PlanRegrasp (thesis Algorithm 1, §5.2.2-5.2.4): the regrasp from `start` to `goal` in `scene`.
 ///
-/// Errors: bad settings; [`RegraspError::BadInput`] for a state holding nothing or not finite,
+/// Errors: bad settings; [`RegraspError::BadInput`] for a state holding nothing or not finite, or
+/// edge settings that do not fit a box object (its intermediate grasps);
 /// [`RegraspError::StartMismatch`] when a state's joints do not put its grippers at its grasps;
 /// [`RegraspError::StartInvalid`] / [`RegraspError::GoalInvalid`] for a state in collision, out of
 /// limits or not holding the object against gravity; [`RegraspError::NoGraspSequence`] when the
@@ -247,8 +248,9 @@ fn phase(
 /// attempt fails.
 ///
 /// # Complexity
-/// At most `max_attempts` Connects; each tries at most `k` intersections per link, each with a
-/// bounded MotionPlan; the whole is bounded by `time_budget`.
+/// A grasp graph of at most `(2 + intermediate_grasps)^2` bimanual nodes; at most `max_attempts`
+/// Connects; each tries at most `k` intersections per link, each with a bounded MotionPlan; the
+/// whole is bounded by `time_budget`.
 pub fn plan_regrasp(
     scene: &RegraspScene,
     start: &RegraspState,
