@@ -82,7 +82,7 @@ pub use plan_regrasp::{
 pub use regrasp_scene::{RegraspScene, RegraspState};
 pub use rrt_connect::{JointBounds, RrtPath, RrtSettings, rrt_connect};
 pub use sample_intersection::{
-    IntersectionSettings, IntersectionTally, sample_intersection, sample_object_pose,
+    HangingPivot, IntersectionSettings, IntersectionTally, sample_intersection, sample_object_pose,
 };
 pub use shortcut::{ShortcutSettings, shortcut, simplify};
 pub use smooth_timing::time_parameterise_smooth;

@@ -5,7 +5,7 @@
 
 use std::time::Instant;
 
-use nalgebra::{Isometry3, Translation3, Unit, UnitQuaternion, Vector3};
+use nalgebra::{Isometry3, Point3, Translation3, Unit, UnitQuaternion, Vector3};
 use rand::{Rng, RngExt, SeedableRng};
 use rand_chacha::ChaCha8Rng;
 use rayon::prelude::*;
@@ -39,6 +39,24 @@ pub struct IntersectionSettings {
     pub balanced_fraction: f64,
     /// Whether the object where it is is the first candidate (default true).
     pub include_current: bool,
+    /// The point a hanging pose turns the object about (default the centre of mass).
+    pub hanging_pivot: HangingPivot,
+}
+
+/// The point of the object that a hanging pose ([`sample_object_pose`]) keeps near where it is.
+///
+/// The heavy (0.2 kg) in-air circular cut through `/fhrc/plan` plans on seeds 1 and 2 of 1-3 with
+/// [`Self::KeptGripper`] (26 s and 118 s), and seed 1 does not with [`Self::CentreOfMass`]; on
+/// table 5.2's tasks the kept gripper is much slower, so the centre of mass is the default.
+#[derive(Debug, Clone, Copy, PartialEq, Eq, Default, Serialize, Deserialize)]
+#[serde(rename_all = "snake_case")]
+pub enum HangingPivot {
+    /// The kept gripper stays within the translation range of where it is, so its arm need not
+    /// reach far.
+    KeptGripper,
+    /// The centre of mass stays within the translation range, the gripper swinging around it.
+    #[default]
+    CentreOfMass,
 }
 
 impl Default for IntersectionSettings {
@@ -50,6 +68,7 @@ impl Default for IntersectionSettings {
             rotation_range: 0.8,
             balanced_fraction: 0.5,
             include_current: true,
+            hanging_pivot: HangingPivot::CentreOfMass,
         }
     }
 }
@@ -84,10 +103,11 @@ impl IntersectionSettings {
 /// An object pose near `current` (Algorithm 1, SampleIntersection line 4) for an object (`hold`'s)
 /// held by a gripper at `kept` (its pose in the object frame): either the kept gripper moved by up
 /// to `translation_range` per axis and the object turned randomly by up to `rotation_range`, or,
-/// with probability `balanced_fraction`, a hanging pose (thesis Fig. 5.11 b, d): the centre of
-/// mass moved by up to `translation_range` per axis and the object turned about it the least way
-/// that puts the gripper's gravity torque within the grip limits ([`hanging_rotation`]), then
-/// about the vertical by up to `rotation_range`. A hanging pose the limits cannot give (an object
+/// with probability `balanced_fraction`, a hanging pose (thesis Fig. 5.11 b, d): the object turned
+/// the least way that puts the gripper's gravity torque within the grip limits
+/// ([`hanging_rotation`]), then about the vertical by up to `rotation_range`, about the
+/// `hanging_pivot` (the kept gripper or the centre of mass), which moves by up to
+/// `translation_range` per axis. A hanging pose the limits cannot give (an object
 /// too heavy for one gripper) falls back to the perturbed one.
 pub fn sample_object_pose(
     current: &Isometry3<f64>,
@@ -108,14 +128,14 @@ pub fn sample_object_pose(
         let load = HangingLoad::new(kept, hold);
         if let Some(rotation) = hanging_rotation(current, kept, &load, settings.rotation_range, rng)
         {
-            // Turned about its centre of mass, which moves by the offset.
-            let centre_of_mass = hold.object().centre_of_mass;
-            let com = current * centre_of_mass;
-            let lever = rotation * centre_of_mass.coords;
-            return Isometry3::from_parts(
-                Translation3::from(com.coords + offset - lever),
-                rotation,
-            );
+            // Turned about the pivot, which moves by the offset.
+            let pivot = match settings.hanging_pivot {
+                HangingPivot::KeptGripper => Point3::from(kept.translation.vector),
+                HangingPivot::CentreOfMass => hold.object().centre_of_mass,
+            };
+            let moved = (current * pivot).coords + offset;
+            let lever = rotation * pivot.coords;
+            return Isometry3::from_parts(Translation3::from(moved - lever), rotation);
         }
     }
     // The kept gripper moved by the offset: object = gripper' * kept^-1 with gripper' = (R, p).
@@ -314,25 +334,32 @@ mod tests {
 
     #[test]
     fn hanging_poses_put_the_centre_of_mass_near_under_or_over_the_kept_gripper() {
-        let settings = IntersectionSettings {
-            balanced_fraction: 1.0,
-            ..IntersectionSettings::default()
-        };
-        let current = Isometry3::translation(0.6, 0.0, 0.2);
-        let kept = Isometry3::translation(0.3, 0.0, 0.0);
-        let mut rng = ChaCha8Rng::seed_from_u64(1);
-        for _ in 0..50 {
-            let pose = sample_object_pose(&current, &kept, &board(), &settings, &mut rng);
-            let gripper = (pose * kept).translation.vector;
-            let com = pose * nalgebra::Point3::origin();
-            let lever = com.coords - gripper;
-            // The lever lies along the kept gripper's x, so the weight twists it about y and z
-            // only, within 0.9 x their 0.1 and 0.15 N m limits: a horizontal lever of at most
-            // 0.9 hypot(0.1, 0.15) / (0.2 x 9.81) = 8.3 cm (16 degrees out of the 0.3 m).
-            let most = 0.9 * 0.1_f64.hypot(0.15) / (0.2 * 9.81);
-            assert!(lever.xy().norm() <= most + 1e-9, "{lever}");
-            assert!((lever.norm() - 0.3).abs() < 1e-9);
-            assert!((com.coords - current.translation.vector).amax() <= 0.15 + 1e-12);
+        for pivot in [HangingPivot::KeptGripper, HangingPivot::CentreOfMass] {
+            let settings = IntersectionSettings {
+                balanced_fraction: 1.0,
+                hanging_pivot: pivot,
+                ..IntersectionSettings::default()
+            };
+            let current = Isometry3::translation(0.6, 0.0, 0.2);
+            let kept = Isometry3::translation(0.3, 0.0, 0.0);
+            let mut rng = ChaCha8Rng::seed_from_u64(1);
+            for _ in 0..50 {
+                let pose = sample_object_pose(&current, &kept, &board(), &settings, &mut rng);
+                let gripper = (pose * kept).translation.vector;
+                let com = pose * nalgebra::Point3::origin();
+                let lever = com.coords - gripper;
+                // The lever lies along the kept gripper's x, so the weight twists it about y and
+                // z only, within 0.9 x their 0.1 and 0.15 N m limits: a horizontal lever of at
+                // most 0.9 hypot(0.1, 0.15) / (0.2 x 9.81) = 8.3 cm (16 degrees out of 0.3 m).
+                let most = 0.9 * 0.1_f64.hypot(0.15) / (0.2 * 9.81);
+                assert!(lever.xy().norm() <= most + 1e-9, "{lever}");
+                assert!((lever.norm() - 0.3).abs() < 1e-9);
+                let (moved, from) = match pivot {
+                    HangingPivot::KeptGripper => (gripper, (current * kept).translation.vector),
+                    HangingPivot::CentreOfMass => (com.coords, current.translation.vector),
+                };
+                assert!((moved - from).amax() <= 0.15 + 1e-12, "{pivot:?}");
+            }
         }
     }
 
