@@ -128,24 +128,33 @@ pub fn sample_object_pose(
         let load = HangingLoad::new(kept, hold);
         if let Some(rotation) = hanging_rotation(current, kept, &load, settings.rotation_range, rng)
         {
-            // Turned about the pivot, which moves by the offset.
             let pivot = match settings.hanging_pivot {
                 HangingPivot::KeptGripper => Point3::from(kept.translation.vector),
                 HangingPivot::CentreOfMass => hold.object().centre_of_mass,
             };
-            let moved = (current * pivot).coords + offset;
-            let lever = rotation * pivot.coords;
-            return Isometry3::from_parts(Translation3::from(moved - lever), rotation);
+            return turned_about(current, &pivot, rotation, &offset);
         }
     }
-    // The kept gripper moved by the offset: object = gripper' * kept^-1 with gripper' = (R, p).
-    let gripper = current * kept;
     let rotation = random_turn(settings.rotation_range, rng) * current.rotation;
-    let lever = rotation * kept.translation.vector;
-    Isometry3::from_parts(
-        Translation3::from(gripper.translation.vector + offset - lever),
+    turned_about(
+        current,
+        &Point3::from(kept.translation.vector),
         rotation,
+        &offset,
     )
+}
+
+/// `current` turned to `rotation` about `pivot` (object frame), the pivot moved by `offset`
+/// (`base`): the pose that puts the pivot at `current * pivot + offset`.
+fn turned_about(
+    current: &Isometry3<f64>,
+    pivot: &Point3<f64>,
+    rotation: UnitQuaternion<f64>,
+    offset: &Vector3<f64>,
+) -> Isometry3<f64> {
+    let moved = (current * pivot).coords + offset;
+    let lever = rotation * pivot.coords;
+    Isometry3::from_parts(Translation3::from(moved - lever), rotation)
 }
 
 fn random_turn(range: f64, rng: &mut impl Rng) -> UnitQuaternion<f64> {
