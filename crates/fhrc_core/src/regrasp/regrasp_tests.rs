@@ -314,8 +314,8 @@ fn regrasp_statistics() {
         let (mut ok, mut total, mut times) = (0, 0, Vec::new());
         let mut errors = std::collections::BTreeMap::<String, usize>::new();
         for query in 0..20 {
-            // Each query and its planning draw from their own seeds: a change to the planner
-            // leaves the queries as they are.
+            // Each query (and its planning) draws from its own seed, so a change to the planner
+            // leaves the later queries as they are.
             let mut rng = ChaCha8Rng::seed_from_u64(100 + query);
             let start = bimanual_state(&scene, None, &mut rng);
             let keep = one_side.then_some((Side::Left, &start));
