@@ -1,7 +1,7 @@
 //! Task pattern generators (thesis §3.1, §5.3.1, §6.4): counts, geometry, reproducibility and
 //! acceptance by `validate_task`.
 
-use fhrc_core::task::patterns::{CircularCut, VPuncturing};
+use fhrc_core::task::patterns::{Board, CircularCut, DrillingAndCutting, VPuncturing};
 use fhrc_core::task::{
     ForcefulTask, OperationLibrary, OperationType, TaskErrorKind, TaskLimits, TaskPattern,
     model_task, validate_task,
@@ -250,6 +250,59 @@ fn v_puncturing_lies_on_two_segments_through_a_common_point() {
             assert!((p - apex).cross(&direction).norm() < 1e-12, "not collinear");
         }
     }
+}
+
+/// Drilling & cutting (Fig. 5.12): the last two drillings lie on the cut's line at its ends, and
+/// the line crosses the board from one short side to the other.
+#[test]
+fn drilling_and_cutting_drills_its_last_holes_on_a_cut_that_spans_the_board() {
+    let half = Board::default().usable_half_extents();
+    for seed in 0..40 {
+        let task = generate("drilling_and_cutting", seed);
+        let points: Vec<Vector3<f64>> = task
+            .operations
+            .iter()
+            .map(|op| op.pose.translation.vector)
+            .collect();
+        let (drills, cuts) = points.split_at(4);
+        let direction = (cuts[cuts.len() - 1] - cuts[0]).normalize();
+        for hole in &drills[2..] {
+            let off_line = (hole - cuts[0]).cross(&direction).norm();
+            assert!(
+                off_line < 1e-12,
+                "seed {seed}: a hole {off_line} m off the cut"
+            );
+        }
+        let span = drills[3] - drills[2];
+        for cut in cuts {
+            let along = (cut - drills[2]).dot(&span) / span.norm_squared();
+            assert!(
+                along > 0.0 && along < 1.0,
+                "seed {seed}: a cut beyond the holes"
+            );
+        }
+        for side in [-half.x, half.x] {
+            let y = cuts[0].y + (side - cuts[0].x) * direction.y / direction.x;
+            assert!(
+                y.abs() <= half.y + 1e-12,
+                "seed {seed}: leaves by a long side"
+            );
+        }
+    }
+}
+
+#[test]
+fn drilling_and_cutting_refuses_more_holes_on_the_cut_than_holes() {
+    let error = DrillingAndCutting {
+        drills_on_cut: 5,
+        ..DrillingAndCutting::default()
+    }
+    .generate(&mut rand_chacha_rng())
+    .unwrap_err();
+    assert_eq!(
+        (error.kind(), error.field()),
+        (TaskErrorKind::BadPattern, "drills_on_cut")
+    );
 }
 
 #[test]

@@ -75,9 +75,18 @@ impl DrillingGrid {
     }
 }
 
-/// Drilling & cutting: `drill_count` drillings at random points, then a straight cutting subsequence
-/// of `cut_count` cuts along a random segment (thesis §5.3.1, Fig. 5.12: four drillings and a
-/// subsequence of cuttings).
+/// Drilling & cutting: `drill_count` drillings, then a straight cutting subsequence of `cut_count`
+/// cuts along a random segment (thesis §5.3.1, Fig. 5.12: four drillings and a subsequence of
+/// cuttings). The first `drill_count - drills_on_cut` drillings are at random points; the last
+/// `drills_on_cut` lie on the cut's segment, evenly from its start to its end (the holes a cut runs
+/// between).
+///
+/// Fig. 5.12 holds drillings 3 and 4 and every cut with one grasp configuration (q2). Under the
+/// thesis' grip limits (§5.3: 0.15 N m about each gripper's z, so 0.3 N m about the line between two
+/// grippers) a 19 N drilling is held only within about 1.6 cm of the grasp line, and a 45 N cut
+/// only when the grasp line is the cut's line; so the figure's drillings 3 and 4 lie on the cut's
+/// line, which is what `drills_on_cut = 2` (the default) draws. `drills_on_cut = 0` gives uniformly
+/// random drillings.
 #[derive(Debug, Clone, Copy, PartialEq, Serialize, Deserialize)]
 #[serde(default, deny_unknown_fields)]
 pub struct DrillingAndCutting {
@@ -95,6 +104,13 @@ pub struct DrillingAndCutting {
     /// palms pushing along it, and at the task pose Baxter reaches the board's short edges, so a cut
     /// across the board has no stable grasp configuration.
     pub max_cut_angle: f64,
+    /// How many of the drillings (the last ones) lie on the cut's segment (default 2, Fig. 5.12;
+    /// at most `drill_count`).
+    pub drills_on_cut: usize,
+    /// Whether the cut's line must cross the board's usable region from one short side to the other
+    /// (default true). Only grasps on both short edges push along such a cut, and a line that leaves
+    /// through a long edge has no grasp that holds it: its tasks could not be planned.
+    pub cut_spans_board: bool,
 }
 
 impl Default for DrillingAndCutting {
@@ -105,6 +121,8 @@ impl Default for DrillingAndCutting {
             cut_count: 10,
             min_cut_length: 0.15,
             max_cut_angle: std::f64::consts::PI / 12.0,
+            drills_on_cut: 2,
+            cut_spans_board: true,
         }
     }
 }
@@ -117,11 +135,15 @@ impl DrillingAndCutting {
         require_count("cut_count", self.cut_count, 1)?;
         require_positive("min_cut_length", self.min_cut_length)?;
         require_positive("max_cut_angle", self.max_cut_angle)?;
+        if self.drills_on_cut > self.drill_count {
+            return Err(bad_pattern("drills_on_cut", "is more than drill_count"));
+        }
         let half = self.board.usable_half_extents();
-        let holes: Vec<Point2<f64>> = (0..self.drill_count)
+        let mut holes: Vec<Point2<f64>> = (0..self.drill_count - self.drills_on_cut)
             .map(|_| random_point(rng, &half))
             .collect();
         let (start, end) = self.random_cut(rng, &half)?;
+        holes.extend(points_along(&start, &end, self.drills_on_cut));
         let top = self.board.top_z();
         let mut operations = pushes_on_top(OperationType::Drilling, top, &holes, "drill");
         operations.extend(cuts_on_top(
@@ -155,6 +177,9 @@ impl DrillingAndCutting {
                 0.0
             };
             let angle = reverse + spread * (2.0 * rng.random::<f64>() - 1.0);
+            if self.cut_spans_board && !spans_short_sides(&start, angle, half) {
+                continue;
+            }
             if let Some(end) = random_segment_end(rng, &start, angle, self.min_cut_length, half) {
                 return Ok((start, end));
             }
@@ -164,4 +189,25 @@ impl DrillingAndCutting {
             "no cut this long fits on the board",
         ))
     }
+}
+
+/// Whether the line through `point` at `angle` crosses the rectangle `+- half` from the side
+/// `x = -half.x` to the side `x = half.x`.
+fn spans_short_sides(point: &Point2<f64>, angle: f64, half: &Vector2<f64>) -> bool {
+    let (sin, cos) = angle.sin_cos();
+    if cos.abs() < f64::EPSILON {
+        return false;
+    }
+    let y_at = |x: f64| point.y + (x - point.x) * sin / cos;
+    y_at(-half.x).abs() <= half.y && y_at(half.x).abs() <= half.y
+}
+
+/// `count` points evenly from `start` to `end` (the midpoint for one).
+fn points_along(start: &Point2<f64>, end: &Point2<f64>, count: usize) -> Vec<Point2<f64>> {
+    if count == 1 {
+        return vec![nalgebra::center(start, end)];
+    }
+    (0..count)
+        .map(|i| start + (end - start) * (i as f64 / (count - 1) as f64))
+        .collect()
 }
