@@ -57,6 +57,25 @@ pub enum HangingPivot {
     /// The centre of mass stays within the translation range, the gripper swinging around it.
     #[default]
     CentreOfMass,
+    /// Each hanging pose turns about one of the two, drawn with equal probability.
+    Either,
+}
+
+impl HangingPivot {
+    /// The pivot of one hanging pose in the object frame: the kept gripper's origin or the centre of
+    /// mass ([`Self::Either`] draws one of them).
+    fn point(self, kept: &Isometry3<f64>, hold: &GravityHold, rng: &mut impl Rng) -> Point3<f64> {
+        let kept_gripper = match self {
+            Self::KeptGripper => true,
+            Self::CentreOfMass => false,
+            Self::Either => rng.random_bool(0.5),
+        };
+        if kept_gripper {
+            Point3::from(kept.translation.vector)
+        } else {
+            hold.object().centre_of_mass
+        }
+    }
 }
 
 impl Default for IntersectionSettings {
@@ -128,10 +147,7 @@ pub fn sample_object_pose(
         let load = HangingLoad::new(kept, hold);
         if let Some(rotation) = hanging_rotation(current, kept, &load, settings.rotation_range, rng)
         {
-            let pivot = match settings.hanging_pivot {
-                HangingPivot::KeptGripper => Point3::from(kept.translation.vector),
-                HangingPivot::CentreOfMass => hold.object().centre_of_mass,
-            };
+            let pivot = settings.hanging_pivot.point(kept, hold, rng);
             return turned_about(current, &pivot, rotation, &offset);
         }
     }
@@ -343,7 +359,12 @@ mod tests {
 
     #[test]
     fn hanging_poses_put_the_centre_of_mass_near_under_or_over_the_kept_gripper() {
-        for pivot in [HangingPivot::KeptGripper, HangingPivot::CentreOfMass] {
+        let pivots = [
+            HangingPivot::KeptGripper,
+            HangingPivot::CentreOfMass,
+            HangingPivot::Either,
+        ];
+        for pivot in pivots {
             let settings = IntersectionSettings {
                 balanced_fraction: 1.0,
                 hanging_pivot: pivot,
@@ -363,13 +384,50 @@ mod tests {
                 let most = 0.9 * 0.1_f64.hypot(0.15) / (0.2 * 9.81);
                 assert!(lever.xy().norm() <= most + 1e-9, "{lever}");
                 assert!((lever.norm() - 0.3).abs() < 1e-9);
-                let (moved, from) = match pivot {
-                    HangingPivot::KeptGripper => (gripper, (current * kept).translation.vector),
-                    HangingPivot::CentreOfMass => (com.coords, current.translation.vector),
+                let [gripper_kept, com_kept] = pivots_kept(&current, &pose, &kept);
+                let in_range = match pivot {
+                    HangingPivot::KeptGripper => gripper_kept,
+                    HangingPivot::CentreOfMass => com_kept,
+                    HangingPivot::Either => gripper_kept || com_kept,
                 };
-                assert!((moved - from).amax() <= 0.15 + 1e-12, "{pivot:?}");
+                assert!(in_range, "{pivot:?}");
             }
         }
+    }
+
+    /// Whether the kept gripper and the centre of mass (the origin) of `pose` are within the
+    /// default 0.15 m translation range of where they are at `current`.
+    fn pivots_kept(
+        current: &Isometry3<f64>,
+        pose: &Isometry3<f64>,
+        kept: &Isometry3<f64>,
+    ) -> [bool; 2] {
+        let gripper = (pose * kept).translation.vector - (current * kept).translation.vector;
+        let com = pose.translation.vector - current.translation.vector;
+        [gripper, com].map(|moved| moved.amax() <= 0.15 + 1e-12)
+    }
+
+    #[test]
+    fn either_pivot_turns_some_hanging_poses_about_each_point() {
+        let settings = IntersectionSettings {
+            balanced_fraction: 1.0,
+            hanging_pivot: HangingPivot::Either,
+            ..IntersectionSettings::default()
+        };
+        let current = Isometry3::translation(0.6, 0.0, 0.2);
+        let kept = Isometry3::translation(0.3, 0.0, 0.0);
+        let mut rng = ChaCha8Rng::seed_from_u64(3);
+        let (mut about_gripper, mut about_com) = (0, 0);
+        for _ in 0..50 {
+            let pose = sample_object_pose(&current, &kept, &board(), &settings, &mut rng);
+            let [gripper_kept, com_kept] = pivots_kept(&current, &pose, &kept);
+            about_gripper += usize::from(gripper_kept && !com_kept);
+            about_com += usize::from(com_kept && !gripper_kept);
+        }
+        assert!(
+            about_gripper > 5 && about_com > 5,
+            "{about_gripper} {about_com}"
+        );
     }
 
     #[test]
