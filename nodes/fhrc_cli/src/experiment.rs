@@ -8,6 +8,7 @@ use fhrc_core::experiments::{
     CollisionFilter, GraspMode, comfort, config_changes, containment_timing, motion_peer,
     planning_time, regrasps,
 };
+use fhrc_core::regrasp::HangingPivot;
 use fhrc_core::robot::RobotModel;
 use fhrc_core::robot::collision::AllowedCollisions;
 
@@ -68,6 +69,16 @@ pub struct PlanningTimeArgs {
     /// the chapter-5 board).
     #[arg(long, value_delimiter = ',')]
     families: Vec<String>,
+    /// What a heavy board's hanging pose turns about: centre_of_mass, kept_gripper or either
+    /// (the regrasp planner's `intersection.hanging_pivot`).
+    #[arg(long, default_value = "centre_of_mass", value_parser = hanging_pivot)]
+    hanging_pivot: HangingPivot,
+}
+
+/// A [`HangingPivot`] from its configuration name.
+fn hanging_pivot(name: &str) -> Result<HangingPivot, String> {
+    serde_json::from_value(serde_json::Value::String(name.to_owned()))
+        .map_err(|_| format!("{name:?}: expected centre_of_mass, kept_gripper or either"))
 }
 
 /// Options of `motion-peer`.
@@ -275,6 +286,7 @@ fn planning_time_table(args: &PlanningTimeArgs) -> Result<ExitCode, String> {
     settings.regrasp.time_budget = args.regrasp_budget;
     settings.task_budget = args.task_budget;
     settings.max_searches = args.max_searches;
+    settings.regrasp.intersection.hanging_pivot = args.hanging_pivot;
     if !args.families.is_empty() {
         settings.families.clone_from(&args.families);
     }
