@@ -100,7 +100,7 @@ pub struct Settings {
     pub tasks_per_family: usize,
     /// The families, one row each (default [`FAMILIES`]; any random task pattern name).
     pub families: Vec<String>,
-    /// The grasp candidates sampled per task (default 4000 with the board turned to pi/2 and 0 about base z; the board and its pose, IK, attempts).
+    /// The grasp candidates sampled per task (default 4000 with the board turned to pi/2 and 0 about base z; the board and its pose, IK, attempts). The tasks' board takes this board's mass.
     pub candidates: GraspCandidateSettings,
     /// Cap on the random planner's draws for one operation (default 100 000).
     pub random_max_samples: usize,
@@ -357,7 +357,8 @@ fn run_task(
     seed: u64,
     want_picture: bool,
 ) -> Result<Option<TaskResult>, GraphError> {
-    let task = pattern.generate(seed).map_err(ExperimentError::from)?;
+    let mut task = pattern.generate(seed).map_err(ExperimentError::from)?;
+    task.object.mass = settings.candidates.sampling.board.mass;
     if task.object != settings.candidates.sampling.board.object() {
         return Err(GraphError::BadSetting {
             field: "candidates.sampling.board".into(),

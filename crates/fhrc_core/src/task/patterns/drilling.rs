@@ -107,9 +107,10 @@ pub struct DrillingAndCutting {
     /// How many of the drillings (the last ones) lie on the cut's segment (default 2, Fig. 5.12;
     /// at most `drill_count`).
     pub drills_on_cut: usize,
-    /// Whether the cut's line must cross the board's usable region from one short side to the other
-    /// (default true). Only grasps on both short edges push along such a cut, and a line that leaves
-    /// through a long edge has no grasp that holds it: its tasks could not be planned.
+    /// Whether the cut's line must cross the board's usable region from its -x side to its +x side
+    /// (the default board's short edges; default true). Only grasps on both those edges push along
+    /// such a cut, and a line that leaves through a long edge has no grasp that holds it: its tasks
+    /// could not be planned.
     pub cut_spans_board: bool,
 }
 
@@ -184,10 +185,12 @@ impl DrillingAndCutting {
                 return Ok((start, end));
             }
         }
-        Err(bad_pattern(
-            "min_cut_length",
-            "no cut this long fits on the board",
-        ))
+        let reason = if self.cut_spans_board {
+            "no cut this long fits on the board with its line from the -x to the +x side"
+        } else {
+            "no cut this long fits on the board"
+        };
+        Err(bad_pattern("min_cut_length", reason))
     }
 }
 
