@@ -8,7 +8,7 @@ regrasp:                     # fhrc_core::regrasp::RegraspSettings: a request's 
   intersection:
     samples: 20              # k of SampleIntersection (thesis 5.3)
     max_draws: 1000          # object poses drawn at most per SampleIntersection
-    hanging_pivot: centre_of_mass  # what a heavy object's hanging pose turns about; kept_gripper plans the heavy in-air circular cut (README)
+    hanging_pivot: either    # what a heavy object's hanging pose turns about: kept_gripper, centre_of_mass or either (README)
 workers: 0                   # requests answered at once (0: one per core); the plan service sends its transitions together
 padding: 0.01                # m around the environment's boxes while searching
 max_timeout: 60.0            # s, the largest budget a request may ask for

@@ -70,9 +70,9 @@ pub struct PlanningTimeArgs {
     #[arg(long, value_delimiter = ',')]
     families: Vec<String>,
     /// What a heavy board's hanging pose turns about: centre_of_mass, kept_gripper or either
-    /// (the regrasp planner's `intersection.hanging_pivot`).
-    #[arg(long, default_value = "centre_of_mass", value_parser = hanging_pivot)]
-    hanging_pivot: HangingPivot,
+    /// (the regrasp planner's `intersection.hanging_pivot`; default its default, either).
+    #[arg(long, value_parser = hanging_pivot)]
+    hanging_pivot: Option<HangingPivot>,
 }
 
 /// A [`HangingPivot`] from its configuration name.
@@ -140,6 +140,9 @@ pub struct RegraspsArgs {
     /// Reachable grasps sampled per arm (0: 2 sqrt(samples)).
     #[arg(long, default_value_t = 0)]
     grasps_per_arm: usize,
+    /// The board's mass, kg (the thesis does not give it).
+    #[arg(long, default_value_t = fhrc_core::task::patterns::Board::default().mass)]
+    mass: f64,
     /// Write the first task's min-regrasp plan of each family as SVG into this directory.
     #[arg(long)]
     svg_dir: Option<PathBuf>,
@@ -259,6 +262,7 @@ fn regrasps(args: &RegraspsArgs) -> Result<ExitCode, String> {
         .object_yaws
         .clone_from(&args.object_yaws);
     settings.candidates.grasps_per_arm = args.grasps_per_arm;
+    settings.candidates.sampling.board.mass = args.mass;
     let outcome = regrasps::run(&settings).map_err(|e| e.to_string())?;
     if let Some(dir) = &args.svg_dir {
         std::fs::create_dir_all(dir)
@@ -286,7 +290,9 @@ fn planning_time_table(args: &PlanningTimeArgs) -> Result<ExitCode, String> {
     settings.regrasp.time_budget = args.regrasp_budget;
     settings.task_budget = args.task_budget;
     settings.max_searches = args.max_searches;
-    settings.regrasp.intersection.hanging_pivot = args.hanging_pivot;
+    if let Some(pivot) = args.hanging_pivot {
+        settings.regrasp.intersection.hanging_pivot = pivot;
+    }
     if !args.families.is_empty() {
         settings.families.clone_from(&args.families);
     }

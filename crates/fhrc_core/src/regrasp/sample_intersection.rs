@@ -39,15 +39,18 @@ pub struct IntersectionSettings {
     pub balanced_fraction: f64,
     /// Whether the object where it is is the first candidate (default true).
     pub include_current: bool,
-    /// The point a hanging pose turns the object about (default the centre of mass).
+    /// The point a hanging pose turns the object about (default either the kept gripper or the
+    /// centre of mass, drawn per pose).
     pub hanging_pivot: HangingPivot,
 }
 
 /// The point of the object that a hanging pose ([`sample_object_pose`]) keeps near where it is.
 ///
-/// The heavy (0.2 kg) in-air circular cut through `/fhrc/plan` plans on seeds 1 and 2 of 1-3 with
-/// [`Self::KeptGripper`] (26 s and 118 s), and seed 1 does not with [`Self::CentreOfMass`]; on
-/// table 5.2's tasks the kept gripper is much slower, so the centre of mass is the default.
+/// The heavy (0.2 kg) in-air circular cut through `/fhrc/plan` (plan service defaults, seeds 1-3)
+/// plans on all three seeds with [`Self::Either`] (64, 26 and 118 s), on seeds 1 and 2 with
+/// [`Self::KeptGripper`], and not on seed 1 with [`Self::CentreOfMass`]; on table 5.2's tasks
+/// [`Self::Either`] plans as many as [`Self::CentreOfMass`] with fewer failed regrasps, while
+/// [`Self::KeptGripper`] is much slower. So the default is [`Self::Either`].
 #[derive(Debug, Clone, Copy, PartialEq, Eq, Default, Serialize, Deserialize)]
 #[serde(rename_all = "snake_case")]
 pub enum HangingPivot {
@@ -55,9 +58,9 @@ pub enum HangingPivot {
     /// reach far.
     KeptGripper,
     /// The centre of mass stays within the translation range, the gripper swinging around it.
-    #[default]
     CentreOfMass,
     /// Each hanging pose turns about one of the two, drawn with equal probability.
+    #[default]
     Either,
 }
 
@@ -87,7 +90,7 @@ impl Default for IntersectionSettings {
             rotation_range: 0.8,
             balanced_fraction: 0.5,
             include_current: true,
-            hanging_pivot: HangingPivot::CentreOfMass,
+            hanging_pivot: HangingPivot::Either,
         }
     }
 }
