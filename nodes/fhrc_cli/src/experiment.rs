@@ -140,8 +140,8 @@ pub struct RegraspsArgs {
     /// Reachable grasps sampled per arm (0: 2 sqrt(samples)).
     #[arg(long, default_value_t = 0)]
     grasps_per_arm: usize,
-    /// The board's mass, kg (the thesis does not give it).
-    #[arg(long, default_value_t = fhrc_core::task::patterns::Board::default().mass)]
+    /// The board's mass, kg (the thesis does not give it; the default is table 5.2's heavy board).
+    #[arg(long, default_value_t = regrasps::BOARD_MASS)]
     mass: f64,
     /// Write the first task's min-regrasp plan of each family as SVG into this directory.
     #[arg(long)]

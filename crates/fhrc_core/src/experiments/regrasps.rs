@@ -16,6 +16,7 @@ use serde::{Deserialize, Serialize};
 
 use super::collision_filter::CollisionFilter;
 use super::error::ExperimentError;
+use super::planning_time::HEAVY_MASS;
 use crate::graph::picture::PictureStyle;
 use crate::graph::{
     ArmChains, Candidate, ContactKeys, GraphError, GraspCandidateSettings, LinkWeight,
@@ -100,7 +101,7 @@ pub struct Settings {
     pub tasks_per_family: usize,
     /// The families, one row each (default [`FAMILIES`]; any random task pattern name).
     pub families: Vec<String>,
-    /// The grasp candidates sampled per task (default 4000 with the board turned to pi/2 and 0 about base z; the board and its pose, IK, attempts). The tasks' board takes this board's mass.
+    /// The grasp candidates sampled per task (default 4000 with the board turned to pi/2 and 0 about base z, the board of [`BOARD_MASS`]; the board and its pose, IK, attempts). The tasks' board takes this board's mass.
     pub candidates: GraspCandidateSettings,
     /// Cap on the random planner's draws for one operation (default 100 000).
     pub random_max_samples: usize,
@@ -112,17 +113,26 @@ pub struct Settings {
     pub pictures: bool,
 }
 
+/// The board's mass by default, kg: table 5.2's heavy board ([`HEAVY_MASS`]), so that chapter 5's
+/// two experiments plan for one board. The thesis gives no mass. Every configuration must also
+/// hold the board under its weight alone (the force cone's apex), within about 0.3 N m about the
+/// line between the grippers: a 0.2 kg board's grasp line must pass within 15 cm of its centre, a
+/// 0.5 kg board's (the patterns' default, 104 kg/m^3) within 6 cm, which costs regrasps (README).
+pub const BOARD_MASS: f64 = HEAVY_MASS;
+
 impl Default for Settings {
     fn default() -> Self {
+        let mut candidates = GraspCandidateSettings {
+            count: 4000,
+            object_yaws: vec![std::f64::consts::FRAC_PI_2, 0.0],
+            ..GraspCandidateSettings::default()
+        };
+        candidates.sampling.board.mass = BOARD_MASS;
         Self {
             seed: 1,
             tasks_per_family: 100,
             families: FAMILIES.iter().map(|f| (*f).to_owned()).collect(),
-            candidates: GraspCandidateSettings {
-                count: 4000,
-                object_yaws: vec![std::f64::consts::FRAC_PI_2, 0.0],
-                ..GraspCandidateSettings::default()
-            },
+            candidates,
             random_max_samples: 100_000,
             limits: GripLimits::thesis(),
             options: CheckOptions::default(),
