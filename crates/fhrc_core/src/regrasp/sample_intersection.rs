@@ -368,16 +368,8 @@ mod tests {
             HangingPivot::Either,
         ];
         for pivot in pivots {
-            let settings = IntersectionSettings {
-                balanced_fraction: 1.0,
-                hanging_pivot: pivot,
-                ..IntersectionSettings::default()
-            };
-            let current = Isometry3::translation(0.6, 0.0, 0.2);
-            let kept = Isometry3::translation(0.3, 0.0, 0.0);
-            let mut rng = ChaCha8Rng::seed_from_u64(1);
-            for _ in 0..50 {
-                let pose = sample_object_pose(&current, &kept, &board(), &settings, &mut rng);
+            let (current, kept, poses) = hanging_draws(pivot, 1);
+            for pose in poses {
                 let gripper = (pose * kept).translation.vector;
                 let com = pose * nalgebra::Point3::origin();
                 let lever = com.coords - gripper;
@@ -398,6 +390,26 @@ mod tests {
         }
     }
 
+    /// The board's pose, the kept gripper's and 50 hanging poses (`balanced_fraction` 1) drawn
+    /// with `pivot` from `seed`.
+    fn hanging_draws(
+        pivot: HangingPivot,
+        seed: u64,
+    ) -> (Isometry3<f64>, Isometry3<f64>, Vec<Isometry3<f64>>) {
+        let settings = IntersectionSettings {
+            balanced_fraction: 1.0,
+            hanging_pivot: pivot,
+            ..IntersectionSettings::default()
+        };
+        let current = Isometry3::translation(0.6, 0.0, 0.2);
+        let kept = Isometry3::translation(0.3, 0.0, 0.0);
+        let mut rng = ChaCha8Rng::seed_from_u64(seed);
+        let poses = (0..50)
+            .map(|_| sample_object_pose(&current, &kept, &board(), &settings, &mut rng))
+            .collect();
+        (current, kept, poses)
+    }
+
     /// Whether the kept gripper and the centre of mass (the origin) of `pose` are within the
     /// default 0.15 m translation range of where they are at `current`.
     fn pivots_kept(
@@ -412,17 +424,9 @@ mod tests {
 
     #[test]
     fn either_pivot_turns_some_hanging_poses_about_each_point() {
-        let settings = IntersectionSettings {
-            balanced_fraction: 1.0,
-            hanging_pivot: HangingPivot::Either,
-            ..IntersectionSettings::default()
-        };
-        let current = Isometry3::translation(0.6, 0.0, 0.2);
-        let kept = Isometry3::translation(0.3, 0.0, 0.0);
-        let mut rng = ChaCha8Rng::seed_from_u64(3);
+        let (current, kept, poses) = hanging_draws(HangingPivot::Either, 3);
         let (mut about_gripper, mut about_com) = (0, 0);
-        for _ in 0..50 {
-            let pose = sample_object_pose(&current, &kept, &board(), &settings, &mut rng);
+        for pose in poses {
             let [gripper_kept, com_kept] = pivots_kept(&current, &pose, &kept);
             about_gripper += usize::from(gripper_kept && !com_kept);
             about_com += usize::from(com_kept && !gripper_kept);
