@@ -46,8 +46,8 @@ pub struct IntersectionSettings {
 
 /// The point of the object that a hanging pose ([`sample_object_pose`]) keeps near where it is.
 ///
-/// The heavy (0.2 kg) in-air circular cut through `/fhrc/plan` (plan service defaults, seeds 1-3)
-/// plans on all three seeds with [`Self::Either`] (64, 26 and 118 s), on seeds 1 and 2 with
+/// The heavy (0.2 kg) in-air circular cut through `/fhrc/plan` (plan service defaults) plans on
+/// seeds 1-6 but 5 with [`Self::Either`] (26 to 162 s), on seeds 1 and 2 of 1-3 with
 /// [`Self::KeptGripper`], and not on seed 1 with [`Self::CentreOfMass`]; on table 5.2's tasks
 /// [`Self::Either`] plans as many as [`Self::CentreOfMass`] with fewer failed regrasps, while
 /// [`Self::KeptGripper`] is much slower. So the default is [`Self::Either`].
