@@ -29,7 +29,10 @@ pub use human::{
     HumanModelSettings, Person, PointSegment, RangeOfMotion, RobotPoints, Segment, Segments, Tool,
     Tools, human_arm_urdf, human_ik_settings,
 };
-pub use muscular::{Muscular, ToolLoad, hand_wrench, muscular_comfort};
+pub use muscular::{
+    CeilingSettings, Muscular, RankedPosture, ToolLoad, hand_wrench, muscular_ceiling,
+    muscular_comfort, posture_comfort, ranked_postures,
+};
 pub use peripersonal::{
     minimum_distance, nearest_distance, peripersonal_comfort, spread_along, weighted_mean_distance,
 };

@@ -3,10 +3,14 @@
 //! direction-dependent torque limits; comfort is the inverse norm of the activation levels.
 
 use nalgebra::{Isometry3, Point3, Vector3, Vector6};
+use rand::{Rng, RngExt};
+use rand_distr::StandardNormal;
+use serde::{Deserialize, Serialize};
 
 use super::error::ComfortError;
-use super::human::{HUMAN_ARM_DOF, HumanArm};
+use super::human::{HUMAN_ARM_DOF, HumanArm, Tool};
 use crate::robot::STANDARD_GRAVITY;
+use crate::task::OperationModel;
 
 /// The operation as the hand feels it: the nominal wrench the tool applies ON the object, in the
 /// tool frame about the tool tip (`[f; tau]`, thesis §4.1.2: `fz` along tool z, `tz` about it), and
@@ -17,6 +21,22 @@ pub struct ToolLoad {
     pub wrench_tool: Vector6<f64>,
     /// Tool mass, kg; its centre of mass lies halfway between the grip and the tip.
     pub tool_mass: f64,
+}
+
+impl ToolLoad {
+    /// The nominal load of an operation model (`fz` along the tool's z, `tz` about it; the
+    /// deviations `fx`, `fy` are the spread of the force cone, not part of the nominal force)
+    /// with `tool`'s mass. Errors on a non-finite force.
+    pub fn of(model: &OperationModel, tool: &Tool) -> Result<Self, ComfortError> {
+        let wrench_tool = Vector6::new(0.0, 0.0, model.fz, 0.0, 0.0, model.tz);
+        if wrench_tool.iter().any(|v| !v.is_finite()) {
+            return Err(ComfortError::invalid("operation.model", "non-finite force"));
+        }
+        Ok(Self {
+            wrench_tool,
+            tool_mass: tool.mass,
+        })
+    }
 }
 
 /// The muscular comfort of one posture.
@@ -109,6 +129,136 @@ fn joint_speeds(
     std::array::from_fn(|i| qdot[i] * scale)
 }
 
+/// An arm posture with its muscular comfort under one load.
+#[derive(Debug, Clone, Copy, PartialEq)]
+pub struct RankedPosture {
+    /// The arm's joint angles.
+    pub q: [f64; HUMAN_ARM_DOF],
+    /// Muscular comfort (Eq. 7.9).
+    pub comfort: f64,
+    /// Height of the tool tip above the floor, m.
+    pub tool_height: f64,
+}
+
+/// The muscular comfort of the arm at `q` applying `load` with the tool held at `tool_in_grip`;
+/// `None` when some activation exceeds 1. It depends on the joints only: gravity is along the
+/// body's z wherever the person stands and however they turn, and the force turns with the tool.
+pub fn posture_comfort(
+    arm: &HumanArm,
+    tool_in_grip: &Isometry3<f64>,
+    load: &ToolLoad,
+    q: &[f64; HUMAN_ARM_DOF],
+) -> Result<Option<RankedPosture>, ComfortError> {
+    let grip = arm.chain().pose(q)?;
+    let tool = grip * tool_in_grip;
+    let hand = hand_wrench(&grip, &tool, load);
+    let muscular = muscular_comfort(arm, &Isometry3::identity(), q, &hand)?;
+    Ok(muscular.is_feasible().then_some(RankedPosture {
+        q: *q,
+        comfort: muscular.comfort,
+        tool_height: tool.translation.z,
+    }))
+}
+
+/// `samples` postures drawn uniformly over the arm's range of motion, those that can apply
+/// `load` ranked by muscular comfort ([`posture_comfort`]), best first.
+pub fn ranked_postures(
+    arm: &HumanArm,
+    tool_in_grip: &Isometry3<f64>,
+    load: &ToolLoad,
+    samples: usize,
+    rng: &mut impl Rng,
+) -> Result<Vec<RankedPosture>, ComfortError> {
+    let rom = arm.settings().range_of_motion.radians();
+    let mut ranked = Vec::new();
+    for _ in 0..samples {
+        let q = std::array::from_fn(|i| rng.random_range(rom[i][0]..=rom[i][1]));
+        ranked.extend(posture_comfort(arm, tool_in_grip, load, &q)?);
+    }
+    ranked.sort_by(|a, b| b.comfort.total_cmp(&a.comfort));
+    Ok(ranked)
+}
+
+/// Settings of [`muscular_ceiling`]. Serde type with defaults; unknown keys are errors.
+#[derive(Debug, Clone, Copy, PartialEq, Serialize, Deserialize)]
+#[serde(default, deny_unknown_fields)]
+pub struct CeilingSettings {
+    /// Postures drawn uniformly over the range of motion (default 20 000).
+    pub samples: usize,
+    /// The best of them climbed (default 8).
+    pub climbs: usize,
+    /// Evolution-strategy steps per climb (default 400).
+    pub steps: usize,
+}
+
+impl Default for CeilingSettings {
+    fn default() -> Self {
+        Self {
+            samples: 20_000,
+            climbs: 8,
+            steps: 400,
+        }
+    }
+}
+
+/// The most muscular comfort (Eq. 7.9) the person's arm reaches for `load` anywhere in its range
+/// of motion, with the robot, the object and where the person stands left out: the best of
+/// [`CeilingSettings::samples`] uniform postures ([`ranked_postures`]), the `climbs` best then
+/// climbed by a (1+1) evolution strategy with the 1/5 success rule inside the range of motion.
+///
+/// Every planner of table 7.1 answers with one of these postures, so none gives the person more
+/// muscular comfort with this arm and strength data: the ceiling of the table's muscular column.
+/// It is found from below, so the true ceiling may be higher. Eq. 7.9 has no upper bound: with
+/// the arm nearly straight along the force and little torque from its weight (a drill pushed
+/// down with the arm hanging), every activation nears 0. What keeps the planners below the
+/// ceiling is where the robot can hold the object stably and the person's clearance from it.
+/// `None` when no posture drawn can apply the load.
+pub fn muscular_ceiling(
+    arm: &HumanArm,
+    tool_in_grip: &Isometry3<f64>,
+    load: &ToolLoad,
+    settings: &CeilingSettings,
+    rng: &mut impl Rng,
+) -> Result<Option<RankedPosture>, ComfortError> {
+    let ranked = ranked_postures(arm, tool_in_grip, load, settings.samples, rng)?;
+    let mut best: Option<RankedPosture> = None;
+    for start in ranked.into_iter().take(settings.climbs) {
+        let top = climb_comfort(arm, tool_in_grip, load, start, settings.steps, rng)?;
+        if best.is_none_or(|b| top.comfort > b.comfort) {
+            best = Some(top);
+        }
+    }
+    Ok(best)
+}
+
+/// (1+1)-ES on the joints from `start`, kept inside the range of motion.
+fn climb_comfort(
+    arm: &HumanArm,
+    tool_in_grip: &Isometry3<f64>,
+    load: &ToolLoad,
+    start: RankedPosture,
+    steps: usize,
+    rng: &mut impl Rng,
+) -> Result<RankedPosture, ComfortError> {
+    let rom = arm.settings().range_of_motion.radians();
+    let mut current = start;
+    let mut step = 0.05;
+    for _ in 0..steps {
+        let q = std::array::from_fn(|i| {
+            let moved = current.q[i] + step * rng.sample::<f64, _>(StandardNormal);
+            moved.clamp(rom[i][0], rom[i][1])
+        });
+        match posture_comfort(arm, tool_in_grip, load, &q)? {
+            Some(next) if next.comfort > current.comfort => {
+                current = next;
+                step = (step * 1.5).min(0.3);
+            }
+            _ => step = (step * 0.9).max(1e-4),
+        }
+    }
+    Ok(current)
+}
+
 #[cfg(test)]
 mod tests {
     use super::*;
@@ -179,6 +329,55 @@ mod tests {
                 assert!(near[2] > alpha_at(0.0), "joint {joint} towards {limit:.2}");
             }
         }
+    }
+
+    fn drilling_load(force: f64) -> (Isometry3<f64>, ToolLoad) {
+        let arm = arm();
+        let tool = arm.settings().tools.drilling.clone();
+        let load = ToolLoad {
+            wrench_tool: Vector6::new(0.0, 0.0, force, 0.0, 0.0, 0.0),
+            tool_mass: tool.mass,
+        };
+        (tool.in_grip().unwrap(), load)
+    }
+
+    fn ceiling_of(force: f64, seed: u64) -> RankedPosture {
+        use rand::SeedableRng;
+        let (in_grip, load) = drilling_load(force);
+        let mut rng = rand_chacha::ChaCha8Rng::seed_from_u64(seed);
+        let settings = CeilingSettings {
+            samples: 4000,
+            ..CeilingSettings::default()
+        };
+        muscular_ceiling(&arm(), &in_grip, &load, &settings, &mut rng)
+            .unwrap()
+            .unwrap()
+    }
+
+    /// The climb only improves on the best uniform posture, and what it returns is what
+    /// [`posture_comfort`] gives at its joints, within the range of motion.
+    #[test]
+    fn the_ceiling_climbs_above_the_best_draw() {
+        use rand::SeedableRng;
+        let (in_grip, load) = drilling_load(19.0);
+        let arm = arm();
+        let mut rng = rand_chacha::ChaCha8Rng::seed_from_u64(2);
+        let best_draw = ranked_postures(&arm, &in_grip, &load, 4000, &mut rng).unwrap()[0];
+        let ceiling = ceiling_of(19.0, 2);
+        assert!(ceiling.comfort > best_draw.comfort);
+        arm.chain().chain().check_limits(&ceiling.q).unwrap();
+        let again = posture_comfort(&arm, &in_grip, &load, &ceiling.q)
+            .unwrap()
+            .unwrap();
+        assert_eq!(again.comfort, ceiling.comfort);
+    }
+
+    #[test]
+    fn the_ceiling_falls_as_the_force_grows() {
+        let ceilings: Vec<f64> = [10.0, 40.0, 160.0]
+            .map(|f| ceiling_of(f, 4).comfort)
+            .to_vec();
+        assert!(ceilings.windows(2).all(|w| w[1] < w[0]), "{ceilings:?}");
     }
 
     #[test]

@@ -13,7 +13,7 @@
 //! first: a candidate that does not improve the comfort is dropped before its collision and
 //! stability checks.
 
-use nalgebra::{Isometry3, Point3, UnitQuaternion, Vector3, Vector6};
+use nalgebra::{Isometry3, Point3, UnitQuaternion, Vector3};
 use std::sync::atomic::{AtomicUsize, Ordering};
 
 use rand::{Rng, RngExt, SeedableRng};
@@ -24,7 +24,7 @@ use serde::{Deserialize, Serialize};
 
 use super::error::{ComfortError, require_finite};
 use super::human::{BodyPose, HUMAN_ARM_DOF};
-use super::muscular::{Muscular, ToolLoad, hand_wrench, muscular_comfort};
+use super::muscular::{Muscular, ToolLoad, hand_wrench, muscular_comfort, ranked_postures};
 use super::peripersonal::{nearest_distance, weighted_mean_distance};
 use super::scene::ComfortScene;
 use crate::graph::{ArmContact, ArmState, Candidate as GraphCandidate};
@@ -413,11 +413,7 @@ impl<'a> Search<'a> {
                 "the robot must hold the object with at least one gripper",
             ));
         }
-        let model = &op.model;
-        let wrench_tool = Vector6::new(0.0, 0.0, model.fz, 0.0, 0.0, model.tz);
-        if wrench_tool.iter().any(|v| !v.is_finite()) {
-            return Err(ComfortError::invalid("operation.model", "non-finite force"));
-        }
+        let load = ToolLoad::of(&op.model, tool)?;
         Ok(Self {
             scene,
             query,
@@ -425,10 +421,7 @@ impl<'a> Search<'a> {
             weights: query.weights.for_planner(query.planner),
             tool_in_grip: tool.in_grip()?,
             symmetric: tool.symmetric,
-            load: ToolLoad {
-                wrench_tool,
-                tool_mass: tool.mass,
-            },
+            load,
             sides,
             evaluations: AtomicUsize::new(0),
             rejections: Rejections::default(),
@@ -719,33 +712,24 @@ impl<'a> Search<'a> {
     }
 
     /// The arm postures of highest muscular comfort for this operation, best first, with the
-    /// height of the tool tip above the floor: muscular comfort depends on the arm's joints only
-    /// (gravity is along the body's z wherever it stands, and the tool's turn about its axis
-    /// leaves the force and the tip in place), so postures drawn uniformly over the range of
-    /// motion are ranked once per request.
+    /// height of the tool tip above the floor ([`ranked_postures`]: they depend on the arm's
+    /// joints only, and the tool's turn about its axis leaves the force and the tip in place), so
+    /// postures drawn uniformly over the range of motion are ranked once per request.
     fn posture_library(
         &self,
         rng: &mut impl Rng,
     ) -> Result<Vec<([f64; HUMAN_ARM_DOF], f64)>, ComfortError> {
-        let human = &self.scene.human;
-        let rom = human.settings().range_of_motion.radians();
-        let mut ranked = Vec::with_capacity(LIBRARY_SAMPLES);
-        for _ in 0..LIBRARY_SAMPLES {
-            let q: [f64; HUMAN_ARM_DOF] =
-                std::array::from_fn(|i| rng.random_range(rom[i][0]..=rom[i][1]));
-            let grip = human.chain().pose(&q)?;
-            let tool = grip * self.tool_in_grip;
-            let hand = hand_wrench(&grip, &tool, &self.load);
-            let muscular = muscular_comfort(human, &Isometry3::identity(), &q, &hand)?;
-            if muscular.is_feasible() {
-                ranked.push((muscular.comfort, q, tool.translation.z));
-            }
-        }
-        ranked.sort_by(|a, b| b.0.total_cmp(&a.0));
+        let ranked = ranked_postures(
+            &self.scene.human,
+            &self.tool_in_grip,
+            &self.load,
+            LIBRARY_SAMPLES,
+            rng,
+        )?;
         Ok(ranked
             .into_iter()
             .take(LIBRARY_KEPT)
-            .map(|(_, q, z)| (q, z))
+            .map(|p| (p.q, p.tool_height))
             .collect())
     }
 

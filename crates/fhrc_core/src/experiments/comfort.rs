@@ -25,9 +25,10 @@ use serde::{Deserialize, Serialize};
 use super::collision_filter::CollisionFilter;
 use super::error::ExperimentError;
 use crate::comfort::{
-    BodyPose, ComfortError, ComfortPlan, ComfortPlannerKind, ComfortQuery, ComfortScene,
-    ComfortSettings, ComfortWeights, HeldGrasps, HumanArm, HumanModelSettings, HumanStrength,
-    Person, ToolLoad, hand_wrench, human_ik_settings, muscular_comfort, start_of,
+    BodyPose, CeilingSettings, ComfortError, ComfortPlan, ComfortPlannerKind, ComfortQuery,
+    ComfortScene, ComfortSettings, ComfortWeights, HeldGrasps, HumanArm, HumanModelSettings,
+    HumanStrength, Person, ToolLoad, hand_wrench, human_ik_settings, muscular_ceiling,
+    muscular_comfort, start_of,
 };
 use crate::graph::{ArmChains, Candidate, GraspCandidateSettings, grasp_candidates};
 use crate::robot::collision::AllowedCollisions;
@@ -85,6 +86,8 @@ pub struct Settings {
     pub corner_candidates: GraspCandidateSettings,
     /// Stable grasps per operation the planners choose from (default 2, at least 1).
     pub grasp_options: usize,
+    /// The search for each operation's muscular ceiling ([`muscular_ceiling`]).
+    pub ceiling: CeilingSettings,
 }
 
 /// The person of the experiment (serde form of [`Person`], right-handed).
@@ -130,6 +133,7 @@ impl Default for Settings {
             },
             corner_candidates: corner_candidates(),
             grasp_options: 2,
+            ceiling: CeilingSettings::default(),
         }
     }
 }
@@ -168,6 +172,12 @@ pub struct Row {
     pub muscular_mean_ratio: f64,
     /// The same for the peripersonal comfort.
     pub peripersonal_mean_ratio: f64,
+    /// Mean muscular ceiling of the same operations ([`muscular_ceiling`]: the most any
+    /// posture in the arm's range of motion gives), `None` where no posture was found.
+    pub muscular_ceiling: Option<f64>,
+    /// That over the random planner's mean muscular comfort: the most `muscular_normalised` any
+    /// planner can reach with this arm and strength data.
+    pub muscular_ceiling_normalised: Option<f64>,
     /// Thesis values (normalised muscular, peripersonal).
     pub thesis: Option<(f64, f64)>,
     /// Mean planning time per operation, ms.
@@ -410,9 +420,31 @@ pub fn run(settings: &Settings) -> Result<Vec<Row>, ExperimentError> {
         let scene = bench.scene(&object)?;
         let grasps = bench.grasp_options_for(settings, &object, &operations)?;
         let plans = plan_family(settings, &scene, &operations, &grasps)?;
-        rows.extend(family_rows(family, &plans));
+        let ceilings = family_ceilings(settings, &bench.human, &operations)?;
+        rows.extend(family_rows(family, &plans, &ceilings));
     }
     Ok(rows)
+}
+
+/// Each operation's muscular ceiling ([`muscular_ceiling`]), each from its own generator.
+pub fn family_ceilings(
+    settings: &Settings,
+    human: &HumanArm,
+    operations: &[ModelledOperation],
+) -> Result<Vec<Option<f64>>, ExperimentError> {
+    operations
+        .iter()
+        .enumerate()
+        .map(|(i, op)| {
+            let tool = human.settings().tools.for_kind(op.operation.kind);
+            let load = ToolLoad::of(&op.model, tool).map_err(comfort_error)?;
+            let in_grip = tool.in_grip().map_err(comfort_error)?;
+            let mut rng = ChaCha8Rng::seed_from_u64(settings.seed ^ (0xce11 << 32) ^ i as u64);
+            let ceiling = muscular_ceiling(human, &in_grip, &load, &settings.ceiling, &mut rng)
+                .map_err(comfort_error)?;
+            Ok(ceiling.map(|c| c.comfort))
+        })
+        .collect()
 }
 
 /// Each planner's answers per operation (`None`: no answer), and its time per operation.
@@ -509,7 +541,7 @@ fn best_over(
     Ok(best)
 }
 
-fn family_rows(family: &str, plans: &FamilyPlans) -> Vec<Row> {
+fn family_rows(family: &str, plans: &FamilyPlans, ceilings: &[Option<f64>]) -> Vec<Row> {
     let random = &plans
         .iter()
         .find(|(p, _, _)| *p == ComfortPlannerKind::Random)
@@ -517,7 +549,7 @@ fn family_rows(family: &str, plans: &FamilyPlans) -> Vec<Row> {
         .1;
     plans
         .iter()
-        .map(|(planner, answers, ms)| row(family, *planner, answers, random, *ms))
+        .map(|(planner, answers, ms)| row(family, *planner, answers, random, ceilings, *ms))
         .collect()
 }
 
@@ -526,13 +558,18 @@ fn row(
     planner: ComfortPlannerKind,
     answers: &[Option<ComfortPlan>],
     random: &[Option<ComfortPlan>],
+    ceilings: &[Option<f64>],
     ms: f64,
 ) -> Row {
-    let pairs: Vec<(&ComfortPlan, &ComfortPlan)> = answers
+    let answered: Vec<(&ComfortPlan, &ComfortPlan, Option<f64>)> = answers
         .iter()
         .zip(random)
-        .filter_map(|(a, r)| Some((a.as_ref()?, r.as_ref()?)))
+        .zip(ceilings)
+        .filter_map(|((a, r), c)| Some((a.as_ref()?, r.as_ref()?, *c)))
         .collect();
+    let pairs: Vec<(&ComfortPlan, &ComfortPlan)> =
+        answered.iter().map(|(a, r, _)| (*a, *r)).collect();
+    let ceiling = mean_ceiling(&answered);
     let mean = |f: &dyn Fn(&(&ComfortPlan, &ComfortPlan)) -> f64| {
         pairs.iter().map(f).sum::<f64>() / pairs.len().max(1) as f64
     };
@@ -548,10 +585,18 @@ fn row(
         peripersonal_normalised: p / rp,
         muscular_mean_ratio: mean(&|(a, r)| a.muscular / r.muscular),
         peripersonal_mean_ratio: mean(&|(a, r)| a.peripersonal / r.peripersonal),
+        muscular_ceiling: ceiling,
+        muscular_ceiling_normalised: ceiling.map(|c| c / rm),
         thesis: thesis_values(family, planner),
         ms_per_operation: ms,
         stable: pairs.iter().filter(|(a, _)| a.verdict.is_stable()).count(),
     }
+}
+
+/// The mean muscular ceiling of the answered operations, `None` when any is missing.
+fn mean_ceiling(answered: &[(&ComfortPlan, &ComfortPlan, Option<f64>)]) -> Option<f64> {
+    let ceilings: Vec<f64> = answered.iter().map(|(_, _, c)| *c).collect::<Option<_>>()?;
+    (!ceilings.is_empty()).then(|| ceilings.iter().sum::<f64>() / ceilings.len() as f64)
 }
 
 /// Table 7.1 beside the thesis' values.
@@ -563,7 +608,7 @@ pub fn format_table(rows: &[Row]) -> String {
     );
     let _ = writeln!(
         out,
-        "{:<9} {:<13} {:>4} {:>8} {:>8} {:>18} {:>18} {:>16} {:>9} {:>7}",
+        "{:<9} {:<13} {:>4} {:>8} {:>8} {:>18} {:>18} {:>16} {:>9} {:>7} {:>14}",
         "family",
         "planner",
         "ops",
@@ -573,15 +618,20 @@ pub fn format_table(rows: &[Row]) -> String {
         "perip norm",
         "thesis m/p",
         "ms/op",
-        "stable"
+        "stable",
+        "musc ceiling"
     );
     for r in rows {
         let thesis = r
             .thesis
             .map_or("-".to_owned(), |(m, p)| format!("{m:.2}/{p:.2}"));
+        let ceiling = match (r.muscular_ceiling, r.muscular_ceiling_normalised) {
+            (Some(c), Some(n)) => format!("{c:.2} ({n:.2})"),
+            _ => "-".to_owned(),
+        };
         let _ = writeln!(
             out,
-            "{:<9} {:<13} {:>4} {:>8.2} {:>8.2} {:>8.2} ({:>7.2}) {:>8.2} ({:>7.2}) {:>16} {:>9.1} {:>7}",
+            "{:<9} {:<13} {:>4} {:>8.2} {:>8.2} {:>8.2} ({:>7.2}) {:>8.2} ({:>7.2}) {:>16} {:>9.1} {:>7} {:>14}",
             r.family,
             r.planner,
             r.operations,
@@ -594,8 +644,14 @@ pub fn format_table(rows: &[Row]) -> String {
             thesis,
             r.ms_per_operation,
             r.stable,
+            ceiling,
         );
     }
+    let _ = writeln!(
+        out,
+        "musc ceiling: the most muscular comfort any posture in the arm's range of motion gives \
+         (robot and board left out), normalised in brackets: no planner's musc norm can exceed it"
+    );
     out
 }
 
@@ -687,10 +743,7 @@ fn curve_point(
     let grip = tool * tool_spec.in_grip().map_err(comfort_error)?.inverse();
     let frame = body.isometry(human.person().floor());
     let target = frame.inverse() * grip;
-    let load = ToolLoad {
-        wrench_tool: nalgebra::Vector6::new(0.0, 0.0, op.model.fz, 0.0, 0.0, op.model.tz),
-        tool_mass: tool_spec.mass,
-    };
+    let load = ToolLoad::of(&op.model, tool_spec).map_err(comfort_error)?;
     let hand = hand_wrench(&grip, &tool, &load);
     let solver = IkSolver::new(
         human.chain().clone(),
@@ -805,6 +858,29 @@ mod tests {
         }
     }
 
+    /// The first operation of `family` with its scene and grasp options, on default settings.
+    fn first_operation(
+        family: &str,
+    ) -> (
+        Settings,
+        Bench,
+        ComfortScene,
+        Vec<ModelledOperation>,
+        Vec<Vec<Candidate>>,
+    ) {
+        let settings = Settings {
+            operations: 1,
+            ..Settings::default()
+        };
+        let bench = Bench::new(&settings).unwrap();
+        let (object, operations) = family_operations(&settings, family).unwrap();
+        let scene = bench.scene(&object).unwrap();
+        let options = bench
+            .grasp_options_for(&settings, &object, &operations)
+            .unwrap();
+        (settings, bench, scene, operations, options)
+    }
+
     /// Re-checks an answer without the planner's code: both ends of the kinematic chain meet at
     /// the tool, every joint is within its range, the person stands in the area, nothing
     /// collides, the person keeps clear of the robot, the force can be applied, and a fresh grasp
@@ -862,17 +938,7 @@ mod tests {
         let (points, _) = scene.person_points(&plan.body, &plan.human_joints).unwrap();
         let clearance = minimum_distance(&points, &scene.robot_points(&poses));
         assert!(clearance >= human.settings().min_clearance);
-        let load = ToolLoad {
-            wrench_tool: nalgebra::Vector6::new(
-                0.0,
-                0.0,
-                q.operation.model.fz,
-                0.0,
-                0.0,
-                q.operation.model.tz,
-            ),
-            tool_mass: tool_spec.mass,
-        };
+        let load = ToolLoad::of(&q.operation.model, tool_spec).unwrap();
         let muscular = muscular_comfort(
             human,
             &body,
@@ -928,16 +994,7 @@ mod tests {
     /// drawn in order: one thread and three give the same answer.
     #[test]
     fn the_comfort_plan_does_not_depend_on_the_number_of_threads() {
-        let settings = Settings {
-            operations: 1,
-            ..Settings::default()
-        };
-        let bench = Bench::new(&settings).unwrap();
-        let (object, operations) = family_operations(&settings, "cutting").unwrap();
-        let scene = bench.scene(&object).unwrap();
-        let options = bench
-            .grasp_options_for(&settings, &object, &operations)
-            .unwrap();
+        let (settings, _, scene, operations, options) = first_operation("cutting");
         let q = query(
             &operations[0],
             &options[0][0],
@@ -1023,6 +1080,34 @@ mod tests {
         );
         assert!(muscular.muscular > peripersonal.muscular);
         assert!(peripersonal.peripersonal > muscular.peripersonal);
+    }
+
+    /// The ceiling bounds what the planners give: the muscular planner, which seeks nothing else,
+    /// stays at or below it on a cut and a drilling.
+    #[test]
+    fn no_planner_exceeds_the_muscular_ceiling() {
+        for family in FAMILIES {
+            let (settings, bench, scene, operations, options) = first_operation(family);
+            let ceiling = family_ceilings(&settings, &bench.human, &operations).unwrap()[0];
+            let ceiling = ceiling.expect("some posture applies the operation");
+            let mut rng = ChaCha8Rng::seed_from_u64(5);
+            let planner = ComfortPlannerKind::Muscular;
+            let plan = plan_operation(
+                &scene,
+                &operations[0],
+                &options[0],
+                &settings,
+                planner,
+                &mut rng,
+            )
+            .unwrap()
+            .unwrap();
+            assert!(
+                plan.muscular <= ceiling,
+                "{family}: {} > {ceiling}",
+                plan.muscular
+            );
+        }
     }
 
     #[test]
