@@ -228,7 +228,7 @@ impl ComfortService {
         Response {
             error_code: Response::ERROR_NONE,
             message: format!(
-                "{} planner: muscular comfort {:.2}, peripersonal {:.3} m, comfort {:.2}, {} ({} candidates)",
+                "{} planner: muscular comfort {:.2}, peripersonal {:.3} m, comfort {:.2}, {} ({} candidates; {})",
                 planner.name(),
                 plan.muscular,
                 plan.peripersonal,
@@ -238,7 +238,8 @@ impl ComfortService {
                 } else {
                     "NOT stable"
                 },
-                plan.evaluations
+                plan.evaluations,
+                plan.dropped
             ),
             object_pose: pose_to_msg(&plan.object_pose),
             configuration: candidate_to_msg(&moved, &self.arms),

@@ -37,8 +37,8 @@ pub use peripersonal::{
     minimum_distance, nearest_distance, peripersonal_comfort, spread_along, weighted_mean_distance,
 };
 pub use planner::{
-    ComfortPlan, ComfortPlannerKind, ComfortQuery, ComfortSettings, ComfortWeights, HeldGrasps,
-    StartConfiguration, plan_comfort, start_of,
+    ComfortPlan, ComfortPlannerKind, ComfortQuery, ComfortSettings, ComfortWeights, Dropped,
+    HeldGrasps, StartConfiguration, plan_comfort, start_of,
 };
 pub use scene::{ComfortScene, robot_ik_settings};
 pub use strength::{HumanStrength, JointStrength, ScaledStrength, StrengthCurve};

@@ -302,6 +302,8 @@ pub struct ComfortPlan {
     pub verdict: Verdict,
     /// Candidate configurations evaluated.
     pub evaluations: usize,
+    /// Candidates dropped on the way, by reason.
+    pub dropped: Dropped,
 }
 
 /// The person's variables.
@@ -362,18 +364,13 @@ struct Search<'a> {
     rejections: Rejections,
 }
 
-/// Why candidates were dropped, for the infeasibility message.
+/// Why candidates were dropped, counted while searching.
 #[derive(Debug, Default)]
 struct Rejections {
-    /// The person cannot reach the tool pose, or cannot apply the force there (`alpha > 1`).
     person: AtomicUsize,
-    /// An arm of the robot cannot reach its grasp.
     robot_ik: AtomicUsize,
-    /// The person comes closer than the clearance to the robot or the object.
     clearance: AtomicUsize,
-    /// The robot collides with itself or the object.
     collision: AtomicUsize,
-    /// The grasp is not stable under the operation.
     unstable: AtomicUsize,
 }
 
@@ -381,19 +378,41 @@ impl Rejections {
     fn count(cell: &AtomicUsize) {
         cell.fetch_add(1, Ordering::Relaxed);
     }
+
+    fn snapshot(&self) -> Dropped {
+        let read = |cell: &AtomicUsize| cell.load(Ordering::Relaxed);
+        Dropped {
+            person: read(&self.person),
+            robot_ik: read(&self.robot_ik),
+            clearance: read(&self.clearance),
+            collision: read(&self.collision),
+            unstable: read(&self.unstable),
+        }
+    }
 }
 
-impl std::fmt::Display for Rejections {
+/// How many candidates a search dropped, by reason.
+#[derive(Debug, Clone, Copy, Default, PartialEq, Eq)]
+pub struct Dropped {
+    /// The person cannot reach the tool pose, or cannot apply the force there (`alpha > 1`).
+    pub person: usize,
+    /// An arm of the robot cannot reach its grasp at the object pose.
+    pub robot_ik: usize,
+    /// The person comes closer than the clearance to the robot or the object.
+    pub clearance: usize,
+    /// The robot collides with itself or the object.
+    pub collision: usize,
+    /// The grasp is not stable under the operation.
+    pub unstable: usize,
+}
+
+impl std::fmt::Display for Dropped {
     fn fmt(&self, f: &mut std::fmt::Formatter<'_>) -> std::fmt::Result {
         write!(
             f,
             "dropped: {} person cannot reach or apply the force, {} robot cannot reach its grasps, \
              {} too close, {} collide, {} unstable",
-            self.person.load(Ordering::Relaxed),
-            self.robot_ik.load(Ordering::Relaxed),
-            self.clearance.load(Ordering::Relaxed),
-            self.collision.load(Ordering::Relaxed),
-            self.unstable.load(Ordering::Relaxed)
+            self.person, self.robot_ik, self.clearance, self.collision, self.unstable
         )
     }
 }
@@ -1057,7 +1076,7 @@ impl<'a> Search<'a> {
             person.area_max.y,
             self.query.operation.index,
             self.query.operation.operation.kind.name(),
-            self.rejections,
+            self.rejections.snapshot(),
         ))
     }
 
@@ -1077,6 +1096,7 @@ impl<'a> Search<'a> {
             comfort: w.muscular * best.muscular.comfort + w.peripersonal * peripersonal,
             verdict,
             evaluations: self.evaluations.load(Ordering::Relaxed),
+            dropped: self.rejections.snapshot(),
         })
     }
 }

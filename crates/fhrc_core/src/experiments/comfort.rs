@@ -184,6 +184,12 @@ pub struct Row {
     pub ms_per_operation: f64,
     /// Operations whose answer the stability re-check found stable.
     pub stable: usize,
+    /// Candidates evaluated per operation (the optimisers: postures; the random planner: the
+    /// postures at the object poses the robot could hold).
+    pub evaluations_per_operation: f64,
+    /// Candidates per operation dropped because an arm of the robot could not reach its grasp
+    /// (the random planner: object poses drawn that the robot could not hold).
+    pub robot_unreachable_per_operation: f64,
 }
 
 /// The operations of one family, with the board.
@@ -590,6 +596,8 @@ fn row(
         thesis: thesis_values(family, planner),
         ms_per_operation: ms,
         stable: pairs.iter().filter(|(a, _)| a.verdict.is_stable()).count(),
+        evaluations_per_operation: mean(&|(a, _)| a.evaluations as f64),
+        robot_unreachable_per_operation: mean(&|(a, _)| a.dropped.robot_ik as f64),
     }
 }
 
@@ -608,7 +616,7 @@ pub fn format_table(rows: &[Row]) -> String {
     );
     let _ = writeln!(
         out,
-        "{:<9} {:<13} {:>4} {:>8} {:>8} {:>18} {:>18} {:>16} {:>9} {:>7} {:>14}",
+        "{:<9} {:<13} {:>4} {:>8} {:>8} {:>18} {:>18} {:>16} {:>9} {:>7} {:>15} {:>14}",
         "family",
         "planner",
         "ops",
@@ -619,6 +627,7 @@ pub fn format_table(rows: &[Row]) -> String {
         "thesis m/p",
         "ms/op",
         "stable",
+        "unreach / eval",
         "musc ceiling"
     );
     for r in rows {
@@ -631,7 +640,7 @@ pub fn format_table(rows: &[Row]) -> String {
         };
         let _ = writeln!(
             out,
-            "{:<9} {:<13} {:>4} {:>8.2} {:>8.2} {:>8.2} ({:>7.2}) {:>8.2} ({:>7.2}) {:>16} {:>9.1} {:>7} {:>14}",
+            "{:<9} {:<13} {:>4} {:>8.2} {:>8.2} {:>8.2} ({:>7.2}) {:>8.2} ({:>7.2}) {:>16} {:>9.1} {:>7} {:>15} {:>14}",
             r.family,
             r.planner,
             r.operations,
@@ -644,13 +653,19 @@ pub fn format_table(rows: &[Row]) -> String {
             thesis,
             r.ms_per_operation,
             r.stable,
+            format!(
+                "{:.0} / {:.0}",
+                r.robot_unreachable_per_operation, r.evaluations_per_operation
+            ),
             ceiling,
         );
     }
     let _ = writeln!(
         out,
-        "musc ceiling: the most muscular comfort any posture in the arm's range of motion gives \
-         (robot and board left out), normalised in brackets: no planner's musc norm can exceed it"
+        "unreach / eval: candidates per operation dropped because the robot could not reach its \
+         grasps, and candidates evaluated\nmusc ceiling: the most muscular comfort any posture in \
+         the arm's range of motion gives (robot and board left out), normalised in brackets: no \
+         planner's musc norm can exceed it"
     );
     out
 }
@@ -1014,6 +1029,7 @@ mod tests {
         assert_eq!(one.human_joints, three.human_joints);
         assert_eq!(one.comfort, three.comfort);
         assert_eq!(one.evaluations, three.evaluations);
+        assert_eq!(one.dropped, three.dropped);
     }
 
     /// Every cut of the circle and every drilling of the grid has a stable grasp option (seven of
@@ -1153,6 +1169,7 @@ mod tests {
         let error = plan_comfort(&scene, &q, &quick, &mut rng).unwrap_err();
         assert!(matches!(error, ComfortError::Infeasible(_)), "{error}");
         assert!(error.to_string().contains("1.20 m"));
+        assert!(error.to_string().contains("person cannot reach"), "{error}");
     }
 
     #[test]
