@@ -673,7 +673,7 @@ pub fn format_table(rows: &[Row]) -> String {
 /// Figure 7.5: for each cut of the circle, the muscular comfort of the best and the worst of the
 /// person's arm postures (inverse kinematics solutions) with the robot and the board fixed where
 /// the comfort planner put them for the first cut and the person fixed where they reach the most
-/// cuts ([`bodies_around`] that place); every cut of the circle, whatever `settings.operations`.
+/// cuts (`bodies_around` that place); every cut of the circle, whatever `settings.operations`.
 /// `None` where no posture reaches.
 pub fn comfort_curve(settings: &Settings) -> Result<Vec<Option<(f64, f64)>>, ExperimentError> {
     let settings = &Settings {

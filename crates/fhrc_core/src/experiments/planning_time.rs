@@ -268,7 +268,7 @@ pub struct Row {
     pub thesis: Option<ThesisTimes>,
     /// Tasks without a stable sequence (an operation with no stable candidate).
     pub uncovered: usize,
-    /// Why regrasps failed: the kind of error ([`failure_kind`]: its numbers as `N`, without the
+    /// Why regrasps failed: the kind of error (`failure_kind`: its numbers as `N`, without the
     /// tally of the poses tried) and how often.
     pub failures: BTreeMap<String, usize>,
     /// Every task.

@@ -205,7 +205,7 @@ fn has_contact(c: &Candidate) -> bool {
 
 /// PlanTransition of Algorithm 2 (thesis §6.2) from `from` to `to` in `scene`: when the object
 /// stays where it is, each gripper whose contact (or joints) change opens, lifts off, moves
-/// collision-free with RRT-Connect, approaches and closes ([`arm_change`]), in the first order
+/// collision-free with RRT-Connect, approaches and closes (`arm_change`), in the first order
 /// (left first, or right first) in which the contacts that remain hold the object under gravity;
 /// when it moves, both grippers carry it ([`plan_object_motion`]). The trajectory starts at
 /// `from`'s joints and ends at `to`'s ([`full_joints`]).

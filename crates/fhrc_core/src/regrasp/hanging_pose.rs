@@ -82,14 +82,14 @@ impl HangingLoad {
         }
     }
 
-    /// A gravity direction (unit, gripper frame) within [`LIMIT_MARGIN`] of the grip limits, drawn
-    /// uniformly in the cone of [`cone_angle`](Self::cone_angle) (then in cones half, a quarter and
-    /// an eighth as wide) around the lever (`below`: the centre of mass straight below the gripper)
-    /// or against it (the centre of mass above). `None` when [`MAX_DIRECTION_DRAWS`] draws all fail
-    /// (too heavy for these limits, or no lever axis).
+    /// A gravity direction (unit, gripper frame) within `LIMIT_MARGIN` (90 %) of the grip
+    /// limits, drawn uniformly in the cone of `cone_angle` (then in cones half, a quarter and an
+    /// eighth as wide) around the lever (`below`: the centre of mass straight below the gripper)
+    /// or against it (the centre of mass above). `None` when `MAX_DIRECTION_DRAWS` (64) draws all
+    /// fail (too heavy for these limits, or no lever axis).
     ///
     /// # Complexity
-    /// At most [`MAX_DIRECTION_DRAWS`] draws of O(1).
+    /// At most `MAX_DIRECTION_DRAWS` draws of O(1).
     pub fn sample_down(&self, below: bool, rng: &mut impl Rng) -> Option<Vector3<f64>> {
         let axis = Unit::try_new(self.lever, 1e-9)?;
         let axis = if below { axis } else { -axis };
@@ -104,12 +104,12 @@ impl HangingLoad {
             .find(|d| self.within_limits(d, LIMIT_MARGIN))
     }
 
-    /// Of [`NEAREST_OF`] directions from [`sample_down`](Self::sample_down), the one nearest to
+    /// Of `NEAREST_OF` (8) directions from [`sample_down`](Self::sample_down), the one nearest to
     /// `now` (gravity's direction now, gripper frame): the hanging pose the object reaches by
     /// the least turn, which the arms reach most often.
     ///
     /// # Complexity
-    /// At most [`NEAREST_OF`] x [`MAX_DIRECTION_DRAWS`] draws of O(1).
+    /// At most `NEAREST_OF` x `MAX_DIRECTION_DRAWS` draws of O(1).
     pub fn nearest_down(
         &self,
         below: bool,

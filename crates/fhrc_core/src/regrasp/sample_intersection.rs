@@ -249,7 +249,7 @@ pub(crate) enum Miss {
 /// is regrasped in place, thesis Fig. 5.11), then poses from [`sample_object_pose`]; IK is seeded with `near`'s joints, so the
 /// arm that holds the object in `near` keeps its joints when the pose is unchanged.
 ///
-/// The draws are made in rounds of [`DRAWS_PER_ROUND`], each round's poses and IK seeds drawn in
+/// The draws are made in rounds of `DRAWS_PER_ROUND` (16), each round's poses and IK seeds drawn in
 /// order from `rng` and solved in parallel, so the result does not depend on the thread count.
 /// Stops early, with what it found, at `deadline` (checked between rounds). Returns the
 /// configurations and what became of every pose tried ([`IntersectionTally`]; those of the last

@@ -143,7 +143,7 @@ pub enum FindStrategy {
     Naive,
     /// Algorithm 4 with the guided pick order ([`find_stable_configs_guided`](super::find_stable_configs_guided)),
     /// each operation's prior being the verdicts of the operation processed before whose primitive
-    /// wrenches are nearest ([`nearest_processed`]): infer verdicts through the
+    /// wrenches are nearest (`nearest_processed`): infer verdicts through the
     /// containment graph built with this tolerance; operations are taken in
     /// [`interpolation_order`](super::interpolation_order), and a configuration stable against the
     /// two operations that bracket one is stable against it without solving. Deterministic (the RNG

@@ -171,12 +171,12 @@ impl Counts {
 /// before any of its predictions has been tested.
 const PRIOR_CONFIDENCE: f64 = 0.9;
 
-/// The weight, in solved configurations, of [`PRIOR_CONFIDENCE`] against the prior's observed hit
+/// The weight, in solved configurations, of `PRIOR_CONFIDENCE` against the prior's observed hit
 /// rate in the current search.
 const PRIOR_WEIGHT: f64 = 10.0;
 
 /// How often the prior has predicted the solved verdicts so far: its confidence is
-/// [`PRIOR_CONFIDENCE`] at first, then tends to its hit rate.
+/// `PRIOR_CONFIDENCE` at first, then tends to its hit rate.
 #[derive(Debug, Clone, Copy, Default)]
 struct PriorRecord {
     hits: usize,
@@ -196,7 +196,7 @@ impl PriorRecord {
 /// and `p_i` is its chance of being stable: the prior's confidence (or `1 -` it) when `prior`
 /// predicts it (e.g. its verdict for a similar operation of the task), else the stable fraction
 /// of the configurations solved so far (Laplace-smoothed). The prior's confidence starts at
-/// [`PRIOR_CONFIDENCE`] and tends to the fraction of solved verdicts it predicted, so a misleading
+/// `PRIOR_CONFIDENCE` and tends to the fraction of solved verdicts it predicted, so a misleading
 /// prior is soon discounted. Ties go to the lowest index, so the result is deterministic.
 ///
 /// Exactness: the order only changes which configurations are solved, never how a verdict is

@@ -198,8 +198,8 @@ impl Usable {
 
 impl Sketch {
     /// The forceful task of the sketch, or every issue found. Points become pushes into the top
-    /// surface (tool x along board x, [`pushes_on_top`]); cuts become cutting operations tangent to
-    /// their path ([`cuts_on_top`]), `count` of them or one per [`Self::cut_spacing`] of length.
+    /// surface (tool x along board x, `pushes_on_top`); cuts become cutting operations tangent to
+    /// their path (`cuts_on_top`), `count` of them or one per [`Self::cut_spacing`] of length.
     pub fn task(&self) -> Result<ForcefulTask, Vec<SketchIssue>> {
         let (object, top_z, usable) = self.board_parts().map_err(|issue| vec![issue])?;
         let mut issues = self.settings_issues();
