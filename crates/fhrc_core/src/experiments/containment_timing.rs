@@ -119,6 +119,11 @@ pub struct Row {
     /// operations ([`fewest_containment_solves`]; our inference across operations aside): what the
     /// set's containment relation allows.
     pub fewest_solves: usize,
+    /// `naive_problems / fewest_solves`: each entry Algorithm 4 solves costs at least one problem,
+    /// so no pick order of it solves fewer than `1 / problem_ceiling` of Plan-N's problems on this
+    /// set (our inference across operations, which solves none, aside). Plan-Cont's time follows
+    /// its problems, so this caps the speed-up of Algorithm 4 alone.
+    pub problem_ceiling: f64,
     /// Whether both tables are the same (they must be).
     pub identical_tables: bool,
     /// Containment graph build alone (table 6.3), s.
@@ -194,6 +199,7 @@ pub fn run(settings: &Settings) -> Result<Vec<Row>, GraphError> {
                 inferred: [0, 0, 0],
                 containment_solves: 0,
                 fewest_solves: 0,
+                problem_ceiling: 0.0,
                 identical_tables: true,
                 containment_graph_s: 0.0,
                 containment_links: 0,
@@ -238,6 +244,7 @@ pub fn run(settings: &Settings) -> Result<Vec<Row>, GraphError> {
             row.operation_graph_s /= n;
             row.speed_up = row.naive_table_s / row.containment_table_s.max(1e-12);
             row.speed_up_one_thread = naive_one_thread_s / containment_one_thread_s.max(1e-12);
+            row.problem_ceiling = row.naive_problems as f64 / row.fewest_solves.max(1) as f64;
             rows.push(row);
         }
     }
@@ -278,8 +285,8 @@ fn shortest_changes(
 /// The rows as markdown tables beside the thesis' (tables 6.2 and 6.3).
 pub fn format_table(rows: &[Row]) -> String {
     let mut table = String::from(
-        "| task | Qs | Plan-N table, s | Plan-Cont table, s | N / Cont | N / Cont, 1 thread | QPs N | QPs Cont | inferred stable / unstable / interpolated | decided Cont (fewest by containment) | same table | thesis Plan-N, s | thesis Plan-Cont, s | thesis N / Cont |\n\
-         |---:|---:|---:|---:|---:|---:|---:|---:|---:|---:|---|---:|---:|---:|\n",
+        "| task | Qs | Plan-N table, s | Plan-Cont table, s | N / Cont | N / Cont, 1 thread | QPs N | QPs Cont | inferred stable / unstable / interpolated | decided Cont (fewest by containment) | ceiling N / Cont, QPs (Algorithm 4 alone) | same table | thesis Plan-N, s | thesis Plan-Cont, s | thesis N / Cont |\n\
+         |---:|---:|---:|---:|---:|---:|---:|---:|---:|---:|---:|---|---:|---:|---:|\n",
     );
     for r in rows {
         let (tn, tc, tr) = r.thesis_operation_graph_s.map_or(
@@ -294,7 +301,7 @@ pub fn format_table(rows: &[Row]) -> String {
         );
         let _ = writeln!(
             table,
-            "| {} | {} | {:.3} | {:.3} | {:.1} | {:.1} | {} | {} | {} / {} / {} | {} ({}) | {} | {tn} | {tc} | {tr} |",
+            "| {} | {} | {:.3} | {:.3} | {:.1} | {:.1} | {} | {} | {} / {} / {} | {} ({}) | {:.1} | {} | {tn} | {tc} | {tr} |",
             r.task,
             r.set_size,
             r.naive_table_s,
@@ -308,6 +315,7 @@ pub fn format_table(rows: &[Row]) -> String {
             r.inferred[2],
             r.containment_solves,
             r.fewest_solves,
+            r.problem_ceiling,
             if r.identical_tables { "yes" } else { "NO" },
         );
     }
@@ -353,6 +361,10 @@ mod tests {
             assert!(row.containment_problems <= row.naive_problems, "{row:?}");
             assert!(row.fewest_solves <= row.containment_solves, "{row:?}");
             assert!(row.fewest_solves > 0, "{row:?}");
+            if row.inferred[2] == 0 {
+                let saved = row.naive_problems as f64 / row.containment_problems as f64;
+                assert!(row.problem_ceiling >= saved, "{row:?}");
+            }
             assert!(row.naive_table_s > 0.0 && row.containment_graph_s >= 0.0);
         }
     }
@@ -372,6 +384,7 @@ mod tests {
             inferred: [1, 2, 3],
             containment_solves: 7,
             fewest_solves: 6,
+            problem_ceiling: 5432.1,
             identical_tables: true,
             containment_graph_s: 0.01,
             containment_links: 3,
@@ -381,7 +394,15 @@ mod tests {
             thesis_containment_graph_s: thesis_containment_graph_s(2, 1172),
         };
         let table = format_table(&[row]);
-        for text in ["2087.8", "135.8", "15.4", "1.25", "7 (6)", "| 3.5 |"] {
+        for text in [
+            "2087.8",
+            "135.8",
+            "15.4",
+            "1.25",
+            "7 (6)",
+            "| 3.5 |",
+            "| 5432.1 |",
+        ] {
             assert!(table.contains(text), "{text} missing:\n{table}");
         }
     }
