@@ -185,7 +185,7 @@ pub fn ranked_postures(
 pub struct CeilingSettings {
     /// Postures drawn uniformly over the range of motion (default 20 000).
     pub samples: usize,
-    /// The best of them climbed (default 8).
+    /// The best of them climbed (default 32: the peaks are narrow, so more climbs find more).
     pub climbs: usize,
     /// Evolution-strategy steps per climb (default 400).
     pub steps: usize,
@@ -195,7 +195,7 @@ impl Default for CeilingSettings {
     fn default() -> Self {
         Self {
             samples: 20_000,
-            climbs: 8,
+            climbs: 32,
             steps: 400,
         }
     }

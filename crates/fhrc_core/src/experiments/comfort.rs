@@ -432,25 +432,38 @@ pub fn run(settings: &Settings) -> Result<Vec<Row>, ExperimentError> {
     Ok(rows)
 }
 
-/// Each operation's muscular ceiling ([`muscular_ceiling`]), each from its own generator.
+/// Each operation's muscular ceiling ([`muscular_ceiling`]). The ceiling depends on the tool and
+/// its load only, not on where the operation lies on the object, so it is searched once per
+/// distinct tool and load (every cut of the circle shares one), from a generator seeded by the
+/// first operation with it.
 pub fn family_ceilings(
     settings: &Settings,
     human: &HumanArm,
     operations: &[ModelledOperation],
 ) -> Result<Vec<Option<f64>>, ExperimentError> {
-    operations
-        .iter()
-        .enumerate()
-        .map(|(i, op)| {
-            let tool = human.settings().tools.for_kind(op.operation.kind);
-            let load = ToolLoad::of(&op.model, tool).map_err(comfort_error)?;
-            let in_grip = tool.in_grip().map_err(comfort_error)?;
-            let mut rng = ChaCha8Rng::seed_from_u64(settings.seed ^ (0xce11 << 32) ^ i as u64);
-            let ceiling = muscular_ceiling(human, &in_grip, &load, &settings.ceiling, &mut rng)
-                .map_err(comfort_error)?;
-            Ok(ceiling.map(|c| c.comfort))
-        })
-        .collect()
+    let mut searched: Vec<(&str, ToolLoad, Option<f64>)> = Vec::new();
+    let mut ceilings = Vec::with_capacity(operations.len());
+    for (i, op) in operations.iter().enumerate() {
+        let tool = human.settings().tools.for_kind(op.operation.kind);
+        let load = ToolLoad::of(&op.model, tool).map_err(comfort_error)?;
+        let known = searched
+            .iter()
+            .find(|(name, l, _)| *name == tool.name && *l == load);
+        let ceiling = match known {
+            Some((_, _, ceiling)) => *ceiling,
+            None => {
+                let in_grip = tool.in_grip().map_err(comfort_error)?;
+                let mut rng = ChaCha8Rng::seed_from_u64(settings.seed ^ (0xce11 << 32) ^ i as u64);
+                let found = muscular_ceiling(human, &in_grip, &load, &settings.ceiling, &mut rng)
+                    .map_err(comfort_error)?
+                    .map(|c| c.comfort);
+                searched.push((&tool.name, load, found));
+                found
+            }
+        };
+        ceilings.push(ceiling);
+    }
+    Ok(ceilings)
 }
 
 /// Each planner's answers per operation (`None`: no answer), and its time per operation.
