@@ -1,7 +1,7 @@
 # comfort_optimiser settings. Every key is optional; override one with --set key=value.
 search:                      # fhrc_core::comfort::ComfortSettings
-  starts: 5                  # feasible starts of the multi-start search
-  iterations: 200            # evolution-strategy steps per start
+  starts: 4                  # feasible starts of the multi-start search
+  iterations: 300            # evolution-strategy (1+1)-CMA-ES steps per start
   attempts: 800              # candidates tried to find the starts
   random_attempts: 20000     # the random planner's object poses at most, also the optimisers' draws when no start is found (default 50000; fewer here so that an impossible request is refused sooner)
   region_min: [0.45, -0.45, -0.15]   # where random object poses are drawn, base, m

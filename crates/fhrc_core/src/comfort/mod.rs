@@ -15,6 +15,7 @@
 //! Typical use: [`HumanArm::new`] for a [`Person`], [`ComfortScene::new`] with Baxter and the
 //! object, then [`plan_comfort`] per operation.
 
+mod cma;
 mod error;
 mod human;
 mod muscular;

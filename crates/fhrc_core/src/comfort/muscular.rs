@@ -4,9 +4,9 @@
 
 use nalgebra::{Isometry3, Point3, Vector3, Vector6};
 use rand::{Rng, RngExt};
-use rand_distr::StandardNormal;
 use serde::{Deserialize, Serialize};
 
+use super::cma::OnePlusOneCma;
 use super::error::ComfortError;
 use super::human::{HUMAN_ARM_DOF, HumanArm, Tool};
 use crate::robot::STANDARD_GRAVITY;
@@ -179,6 +179,9 @@ pub fn ranked_postures(
     Ok(ranked)
 }
 
+/// Joint step, rad, of the unit mutation of the ceiling's climb.
+const CLIMB_SCALE: f64 = 0.05;
+
 /// Settings of [`muscular_ceiling`]. Serde type with defaults; unknown keys are errors.
 #[derive(Debug, Clone, Copy, PartialEq, Serialize, Deserialize)]
 #[serde(default, deny_unknown_fields)]
@@ -204,7 +207,7 @@ impl Default for CeilingSettings {
 /// The most muscular comfort (Eq. 7.9) the person's arm reaches for `load` anywhere in its range
 /// of motion, with the robot, the object and where the person stands left out: the best of
 /// [`CeilingSettings::samples`] uniform postures ([`ranked_postures`]), the `climbs` best then
-/// climbed by a (1+1) evolution strategy with the 1/5 success rule inside the range of motion.
+/// climbed by the (1+1)-CMA-ES inside the range of motion.
 ///
 /// Every planner of table 7.1 answers with one of these postures, so none gives the person more
 /// muscular comfort with this arm and strength data: the ceiling of the table's muscular column.
@@ -231,7 +234,7 @@ pub fn muscular_ceiling(
     Ok(best)
 }
 
-/// (1+1)-ES on the joints from `start`, kept inside the range of motion.
+/// (1+1)-CMA-ES ([`OnePlusOneCma`]) on the joints from `start`, kept inside the range of motion.
 fn climb_comfort(
     arm: &HumanArm,
     tool_in_grip: &Isometry3<f64>,
@@ -241,19 +244,18 @@ fn climb_comfort(
     rng: &mut impl Rng,
 ) -> Result<RankedPosture, ComfortError> {
     let rom = arm.settings().range_of_motion.radians();
+    let mut cma = OnePlusOneCma::new(HUMAN_ARM_DOF, 1.0);
     let mut current = start;
-    let mut step = 0.05;
     for _ in 0..steps {
+        let (step, shaped) = cma.sample(rng);
         let q = std::array::from_fn(|i| {
-            let moved = current.q[i] + step * rng.sample::<f64, _>(StandardNormal);
-            moved.clamp(rom[i][0], rom[i][1])
+            (current.q[i] + CLIMB_SCALE * step[i]).clamp(rom[i][0], rom[i][1])
         });
-        match posture_comfort(arm, tool_in_grip, load, &q)? {
-            Some(next) if next.comfort > current.comfort => {
-                current = next;
-                step = (step * 1.5).min(0.3);
-            }
-            _ => step = (step * 0.9).max(1e-4),
+        let better = posture_comfort(arm, tool_in_grip, load, &q)?
+            .filter(|next| next.comfort > current.comfort);
+        cma.update(better.is_some(), &shaped);
+        if let Some(next) = better {
+            current = next;
         }
     }
     Ok(current)

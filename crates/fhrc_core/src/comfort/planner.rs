@@ -4,7 +4,7 @@
 //!
 //! The thesis solved Eq. 7.1 with SLSQP. Its constraints here are not smooth (inverse kinematics
 //! succeeds or not, the grasp is stable or not, things collide or not), so this is a multi-start
-//! derivative-free search: a (1+1) evolution strategy with the 1/5 success rule, run from feasible
+//! derivative-free search: the (1+1)-CMA-ES of Igel, Suttorp and Hansen (2006), run from feasible
 //! starts (searched in parallel rounds and climbed in parallel, each attempt with its own generator
 //! drawn in order, so the answer does not depend on the thread count). Because the person chooses their best posture (Eq. 7.3), the maximum over the robot's
 //! choices of the maximum over the person's is one joint maximum; the search moves the person
@@ -13,7 +13,7 @@
 //! first: a candidate that does not improve the comfort is dropped before its collision and
 //! stability checks.
 
-use nalgebra::{Isometry3, Point3, UnitQuaternion, Vector3};
+use nalgebra::{DVector, Isometry3, Point3, UnitQuaternion, Vector3};
 use std::sync::atomic::{AtomicUsize, Ordering};
 
 use rand::{Rng, RngExt, SeedableRng};
@@ -22,6 +22,7 @@ use rand_distr::StandardNormal;
 use rayon::prelude::*;
 use serde::{Deserialize, Serialize};
 
+use super::cma::OnePlusOneCma;
 use super::error::{ComfortError, require_finite};
 use super::human::{BodyPose, HUMAN_ARM_DOF};
 use super::muscular::{Muscular, ToolLoad, hand_wrench, muscular_comfort, ranked_postures};
@@ -135,9 +136,9 @@ impl ComfortWeights {
 #[derive(Debug, Clone, PartialEq, Serialize, Deserialize)]
 #[serde(default, deny_unknown_fields)]
 pub struct ComfortSettings {
-    /// Feasible starts searched from (multi-start, default 5).
+    /// Feasible starts searched from (multi-start, default 4).
     pub starts: usize,
-    /// Evolution-strategy steps per start (default 200).
+    /// Evolution-strategy steps per start (default 300).
     pub iterations: usize,
     /// Candidates tried to find the starts (default 800).
     pub attempts: usize,
@@ -159,8 +160,8 @@ pub struct ComfortSettings {
 impl Default for ComfortSettings {
     fn default() -> Self {
         Self {
-            starts: 5,
-            iterations: 200,
+            starts: 4,
+            iterations: 300,
             attempts: 800,
             random_attempts: 50_000,
             region_min: [0.45, -0.45, -0.15],
@@ -649,41 +650,54 @@ impl<'a> Search<'a> {
         best.ok_or_else(|| self.infeasible())
     }
 
-    /// (1+1)-ES with the 1/5 success rule over the person's variables.
+    /// (1+1)-CMA-ES ([`OnePlusOneCma`]) over the person's variables, each scaled by
+    /// [`Self::mutation_scales`]: the mutation learns the narrow ridges of Eq. 7.9 (where the
+    /// force's torques and the arm's weight nearly cancel) from its successful steps.
     fn climb(&self, start: Candidate, rng: &mut impl Rng) -> Result<Candidate, ComfortError> {
+        let scales = self.mutation_scales();
+        let mut cma = OnePlusOneCma::new(scales.len(), 1.0);
         let mut current = start;
-        let mut step = 1.0;
         for _ in 0..self.settings.iterations {
-            let posture = self.mutate(&current.posture, step, rng);
+            let (step, shaped) = cma.sample(rng);
+            let posture = self.moved(&current.posture, &scales, &step);
             let improved = match self.evaluate(posture, &current.joints, rng)? {
                 Some(c) if self.accepts(&c, Some(&current))? => Some(c),
                 _ => None,
             };
-            match improved {
-                Some(c) => {
-                    current = c;
-                    step = (step * 1.5).min(4.0);
-                }
-                None => step = (step * 0.9).max(0.02),
+            cma.update(improved.is_some(), &shaped);
+            if let Some(c) = improved {
+                current = c;
             }
         }
         Ok(current)
     }
 
-    fn mutate(&self, posture: &Posture, step: f64, rng: &mut impl Rng) -> Posture {
+    /// Scale of each of the person's variables in the mutation: body x, y (m), yaw, the arm's
+    /// joints and the tool's turn (rad; only a symmetric tool turns).
+    fn mutation_scales(&self) -> Vec<f64> {
+        let mut scales = vec![0.04, 0.04, 0.08];
+        scales.extend([0.06; HUMAN_ARM_DOF]);
+        if self.symmetric {
+            scales.push(0.15);
+        }
+        scales
+    }
+
+    /// `posture` moved by `step` (in units of `scales`), kept in the standing area and the range
+    /// of motion.
+    fn moved(&self, posture: &Posture, scales: &[f64], step: &DVector<f64>) -> Posture {
         let person = self.scene.human.person();
         let rom = self.scene.human.settings().range_of_motion.radians();
+        let d = |i: usize| scales[i] * step[i];
         let mut next = *posture;
-        next.body.x =
-            (next.body.x + step * 0.04 * normal(rng)).clamp(person.area_min.x, person.area_max.x);
-        next.body.y =
-            (next.body.y + step * 0.04 * normal(rng)).clamp(person.area_min.y, person.area_max.y);
-        next.body.yaw += step * 0.08 * normal(rng);
-        for (q, [lo, hi]) in next.q.iter_mut().zip(rom) {
-            *q = (*q + step * 0.06 * normal(rng)).clamp(lo, hi);
+        next.body.x = (next.body.x + d(0)).clamp(person.area_min.x, person.area_max.x);
+        next.body.y = (next.body.y + d(1)).clamp(person.area_min.y, person.area_max.y);
+        next.body.yaw += d(2);
+        for (j, (q, [lo, hi])) in next.q.iter_mut().zip(rom).enumerate() {
+            *q = (*q + d(3 + j)).clamp(lo, hi);
         }
         if self.symmetric {
-            next.roll += step * 0.15 * normal(rng);
+            next.roll += d(3 + HUMAN_ARM_DOF);
         }
         next
     }
