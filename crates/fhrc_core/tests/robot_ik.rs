@@ -229,3 +229,39 @@ fn bimanual_ik_names_the_arm_that_cannot_reach() {
         other => panic!("expected Unreachable, got {other:?}"),
     }
 }
+
+/// The reach bound never rejects a pose the arm reaches (its tip at random configurations), and
+/// rejects points beyond the arm's length.
+#[test]
+fn the_reach_bound_keeps_every_reached_tip_and_drops_far_points() {
+    let mut rng = ChaCha8Rng::seed_from_u64(17);
+    for arm in [Arm::Left, Arm::Right] {
+        let ik = solver(arm);
+        let bound = ik
+            .chain()
+            .reach_bound()
+            .expect("Baxter's joints all rotate");
+        for _ in 0..SAMPLES {
+            let q = ik.random_configuration(&mut rng);
+            let tip = ik.chain().pose(&q).unwrap().translation.vector;
+            assert!(
+                bound.may_reach(&tip.into()),
+                "{arm:?}: tip {tip:?} rejected"
+            );
+        }
+        let shoulder = bound.centre.coords;
+        for direction in [
+            Vector3::x(),
+            -Vector3::z(),
+            Vector3::new(1.0, -1.0, -1.0).normalize(),
+        ] {
+            let far = shoulder + direction * (bound.radius + bound.beyond + 0.01);
+            assert!(!bound.may_reach(&far.into()), "{arm:?}: {far:?} kept");
+        }
+        assert!(
+            bound.beyond < 1.3 && bound.beyond > 0.9,
+            "{arm:?}: Baxter's arm reaches about 1.1 m beyond its shoulder, not {}",
+            bound.beyond
+        );
+    }
+}

@@ -540,6 +540,9 @@ impl<'a> Search<'a> {
                 let seed = seeds.iter().find(|(s, _)| s == side).map(|(_, q)| q);
                 let target = object_pose * grasp;
                 let arm = self.scene.arm(*side);
+                if !arm.may_reach(&target) {
+                    return None;
+                }
                 arm.ik.solve(&target, seed, rng).ok().map(|s| (*side, s.q))
             })
             .collect()

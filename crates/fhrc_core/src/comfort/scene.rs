@@ -8,7 +8,7 @@ use super::error::ComfortError;
 use super::human::{BodyPose, HUMAN_ARM_DOF, Hand, HumanArm};
 use super::peripersonal::spread_along;
 use crate::robot::collision::{AllowedCollisions, CollisionChecker, Environment, HeldObject};
-use crate::robot::{ARM_DOF, Arm, FixedChain, IkSettings, IkSolver, RobotModel};
+use crate::robot::{ARM_DOF, Arm, FixedChain, IkSettings, IkSolver, ReachBound, RobotModel};
 use crate::stability::{CheckOptions, GripLimits, Side};
 use crate::task::{ObjectDescription, PreparedShape, TaskLimits};
 
@@ -33,7 +33,17 @@ const TORSO_FRAMES: [&str; 2] = ["torso", "head"];
 pub(crate) struct RobotArm {
     pub(crate) chain: FixedChain<ARM_DOF>,
     pub(crate) ik: IkSolver<ARM_DOF>,
+    reach: Option<ReachBound>,
     frames: Vec<usize>,
+}
+
+impl RobotArm {
+    /// Whether the gripper may reach `target` ([`ReachBound`]): the search drops a pose out of
+    /// reach without running the inverse kinematics, whose failures cost the most.
+    pub(crate) fn may_reach(&self, target: &Isometry3<f64>) -> bool {
+        self.reach
+            .is_none_or(|r| r.may_reach(&Point3::from(target.translation.vector)))
+    }
 }
 
 /// The prepared scene of comfort planning: one person, Baxter, one held object.
@@ -187,6 +197,7 @@ fn robot_arm(robot: &RobotModel, side: Side) -> Result<RobotArm, ComfortError> {
     let frames = link_indices(robot, ARM_FRAMES.iter().map(|f| format!("{prefix}_{f}")))?;
     Ok(RobotArm {
         ik: IkSolver::new(chain.clone(), robot_ik_settings()),
+        reach: chain.reach_bound(),
         chain,
         frames,
     })

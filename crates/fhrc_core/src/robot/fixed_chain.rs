@@ -7,6 +7,7 @@ use super::chain_kinematics::{
     ChainJoint, GravityScratch, SegmentMass, chain_gravity, chain_jacobian, chain_pose,
 };
 use super::error::RobotError;
+use super::joint_motion::Motion;
 use super::model::JointLimits;
 use super::serial_chain::SerialChain;
 
@@ -47,6 +48,30 @@ impl<const N: usize> FixedChain<N> {
     /// Limits of the joints, root first.
     pub fn limits(&self) -> &[JointLimits; N] {
         &self.limits
+    }
+
+    /// The region the tip can reach, for rejecting targets before inverse kinematics
+    /// ([`ReachBound`]); `None` for a chain of fewer than two joints or with a prismatic one.
+    pub fn reach_bound(&self) -> Option<ReachBound> {
+        if self.joints.iter().any(|j| j.motion != Motion::Rotation) {
+            return None;
+        }
+        let [first, second, rest @ ..] = self.joints.as_slice() else {
+            return None;
+        };
+        let axis = first.before.rotation * first.axis.into_inner();
+        let offset = first.before.rotation * second.before.translation.vector;
+        let along = axis * offset.dot(&axis);
+        let lengths: f64 = rest
+            .iter()
+            .map(|j| j.before.translation.vector.norm())
+            .sum();
+        Some(ReachBound {
+            centre: Point3::from(first.before.translation.vector + along),
+            axis,
+            radius: (offset - along).norm(),
+            beyond: lengths + self.chain.tip_offset.translation.vector.norm(),
+        })
     }
 
     /// Checks that every joint value is finite; [`RobotError::NonFinite`] names the joint.
@@ -129,5 +154,33 @@ impl<const N: usize> FixedChain<N> {
             torques.as_mut_slice(),
         );
         Ok(torques)
+    }
+}
+
+/// Where the tip of a chain of rotational joints can be, bounded: the second joint's origin
+/// turns with the first joint on a circle (centre, axis, radius in the root frame), and the
+/// tip stays within `beyond` of it, the sum of the fixed offsets from the second joint on
+/// (a rotation keeps every offset's length). A target farther than `beyond` from the circle is
+/// out of reach whatever the joint angles, limits aside, so a search can drop it before the
+/// inverse kinematics spends its restarts.
+#[derive(Debug, Clone, Copy, PartialEq)]
+pub struct ReachBound {
+    /// Centre of the second joint's circle.
+    pub centre: Point3<f64>,
+    /// The first joint's unit axis.
+    pub axis: Vector3<f64>,
+    /// Radius of the circle, m.
+    pub radius: f64,
+    /// Farthest the tip gets from the second joint's origin, m.
+    pub beyond: f64,
+}
+
+impl ReachBound {
+    /// Whether `point` (root frame) may be reached: within `beyond` of the circle.
+    pub fn may_reach(&self, point: &Point3<f64>) -> bool {
+        let d = point - self.centre;
+        let height = d.dot(&self.axis);
+        let across = (d - self.axis * height).norm() - self.radius;
+        across * across + height * height <= self.beyond * self.beyond
     }
 }

@@ -31,7 +31,7 @@ pub use baxter::{ARM_DOF, Arm, BASE_FRAME, BAXTER_URDF, LEFT_GRIPPER, RIGHT_GRIP
 pub use bimanual::{BimanualGrasp, BimanualIk, BimanualSolution};
 pub use chain_kinematics::STANDARD_GRAVITY;
 pub use error::{RobotError, RobotErrorKind};
-pub use fixed_chain::FixedChain;
+pub use fixed_chain::{FixedChain, ReachBound};
 pub use ik::{IkSettings, IkSolution, IkSolver, pose_error};
 pub use model::{
     CollisionGeometry, CollisionShape, Inertial, Joint, JointKind, JointLimits, Link, Mimic,
