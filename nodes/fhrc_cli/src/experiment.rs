@@ -3,6 +3,7 @@ use std::path::PathBuf;
 use std::process::ExitCode;
 
 use clap::{Args, Subcommand, ValueEnum};
+use fhrc_core::comfort::ComfortSettings;
 use fhrc_core::experiments::conic_vs_ideal::{Settings, format_table, run};
 use fhrc_core::experiments::{
     CollisionFilter, GraspMode, comfort, config_changes, containment_timing, motion_peer,
@@ -111,8 +112,11 @@ pub struct ComfortArgs {
     #[arg(long, default_value_t = 0)]
     operations: usize,
     /// Multi-start count of the comfort planners.
-    #[arg(long, default_value_t = 5)]
+    #[arg(long, default_value_t = ComfortSettings::default().starts)]
     starts: usize,
+    /// Runs of the random planner per operation, whose mean is the baseline.
+    #[arg(long, default_value_t = comfort::Settings::default().random_runs)]
+    random_runs: usize,
     /// Write figure 7.5 (muscular comfort along the circle, best and worst posture) to this SVG.
     #[arg(long)]
     svg: Option<PathBuf>,
@@ -355,6 +359,7 @@ fn comfort_table(args: &ComfortArgs) -> Result<ExitCode, String> {
     let mut settings = comfort::Settings {
         seed: args.seed,
         operations: args.operations,
+        random_runs: args.random_runs,
         ..comfort::Settings::default()
     };
     settings.search.starts = args.starts;

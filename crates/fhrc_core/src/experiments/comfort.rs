@@ -88,6 +88,10 @@ pub struct Settings {
     pub grasp_options: usize,
     /// The search for each operation's muscular ceiling ([`muscular_ceiling`]).
     pub ceiling: CeilingSettings,
+    /// Runs of the random planner on each operation, each from its own seed (default 5, at
+    /// least 1). Their mean is the baseline every planner is normalised by: one random draw per
+    /// operation moves table 7.1's normalised values by 15 % and more from seed to seed.
+    pub random_runs: usize,
 }
 
 /// The person of the experiment (serde form of [`Person`], right-handed).
@@ -133,6 +137,7 @@ impl Default for Settings {
             },
             corner_candidates: corner_candidates(),
             grasp_options: 2,
+            random_runs: 5,
             ceiling: CeilingSettings::default(),
         }
     }
@@ -164,7 +169,9 @@ pub struct Row {
     pub muscular: f64,
     /// Mean peripersonal-space comfort, m.
     pub peripersonal: f64,
-    /// Mean muscular comfort over the random planner's (ratio of means).
+    /// Mean muscular comfort over the random planner's (ratio of means; the random planner's
+    /// comfort on an operation is the mean of its `random_runs` runs, and so are its own row's
+    /// values and counts).
     pub muscular_normalised: f64,
     /// Mean peripersonal comfort over the random planner's (ratio of means).
     pub peripersonal_normalised: f64,
@@ -180,9 +187,9 @@ pub struct Row {
     pub muscular_ceiling_normalised: Option<f64>,
     /// Thesis values (normalised muscular, peripersonal).
     pub thesis: Option<(f64, f64)>,
-    /// Mean planning time per operation, ms.
+    /// Mean planning time per operation (per run of the random planner), ms.
     pub ms_per_operation: f64,
-    /// Operations whose answer the stability re-check found stable.
+    /// Operations whose answers the stability re-check found stable.
     pub stable: usize,
     /// Candidates evaluated per operation (the optimisers: postures; the random planner: the
     /// postures at the object poses the robot could hold).
@@ -466,8 +473,9 @@ pub fn family_ceilings(
     Ok(ceilings)
 }
 
-/// Each planner's answers per operation (`None`: no answer), and its time per operation.
-type FamilyPlans = Vec<(ComfortPlannerKind, Vec<Option<ComfortPlan>>, f64)>;
+/// Each planner's answers per operation (empty: no answer; the random planner's
+/// `random_runs` runs), and its time per run of one operation.
+type FamilyPlans = Vec<(ComfortPlannerKind, Vec<Vec<ComfortPlan>>, f64)>;
 
 fn plan_family(
     settings: &Settings,
@@ -477,15 +485,25 @@ fn plan_family(
 ) -> Result<FamilyPlans, ExperimentError> {
     let mut plans = Vec::new();
     for (k, planner) in ComfortPlannerKind::ALL.into_iter().enumerate() {
+        let runs = match planner {
+            ComfortPlannerKind::Random => settings.random_runs.max(1),
+            _ => 1,
+        };
         let started = Instant::now();
         let mut answers = Vec::new();
         for (i, (op, options)) in operations.iter().zip(grasps).enumerate() {
-            let mut rng = ChaCha8Rng::seed_from_u64(settings.seed ^ ((k as u64) << 32) ^ i as u64);
-            let plan = plan_operation(scene, op, options, settings, planner, &mut rng)
-                .map_err(comfort_error)?;
-            answers.push(plan);
+            let mut found = Vec::new();
+            for run in 0..runs {
+                let seed = settings.seed ^ ((k as u64) << 32) ^ i as u64 ^ ((run as u64) << 48);
+                let mut rng = ChaCha8Rng::seed_from_u64(seed);
+                let plan = plan_operation(scene, op, options, settings, planner, &mut rng)
+                    .map_err(comfort_error)?;
+                found.extend(plan);
+            }
+            answers.push(found);
         }
-        let ms = started.elapsed().as_secs_f64() * 1e3 / operations.len().max(1) as f64;
+        let runs_done = (operations.len() * runs).max(1) as f64;
+        let ms = started.elapsed().as_secs_f64() * 1e3 / runs_done;
         plans.push((planner, answers, ms));
     }
     Ok(plans)
@@ -566,58 +584,79 @@ fn family_rows(family: &str, plans: &FamilyPlans, ceilings: &[Option<f64>]) -> V
         .find(|(p, _, _)| *p == ComfortPlannerKind::Random)
         .expect("the random planner runs")
         .1;
+    let baseline: Vec<Option<RunMeans>> = random.iter().map(|runs| RunMeans::of(runs)).collect();
     plans
         .iter()
-        .map(|(planner, answers, ms)| row(family, *planner, answers, random, ceilings, *ms))
+        .map(|(planner, answers, ms)| row(family, *planner, answers, &baseline, ceilings, *ms))
         .collect()
+}
+
+/// The means over one operation's answers (one per run).
+#[derive(Debug, Clone, Copy)]
+struct RunMeans {
+    muscular: f64,
+    peripersonal: f64,
+    evaluations: f64,
+    robot_unreachable: f64,
+    stable: bool,
+}
+
+impl RunMeans {
+    /// `None` without any answer.
+    fn of(runs: &[ComfortPlan]) -> Option<Self> {
+        let n = runs.len();
+        let mean = |f: &dyn Fn(&ComfortPlan) -> f64| runs.iter().map(f).sum::<f64>() / n as f64;
+        (n > 0).then(|| Self {
+            muscular: mean(&|p| p.muscular),
+            peripersonal: mean(&|p| p.peripersonal),
+            evaluations: mean(&|p| p.evaluations as f64),
+            robot_unreachable: mean(&|p| p.dropped.robot_ik as f64),
+            stable: runs.iter().all(|p| p.verdict.is_stable()),
+        })
+    }
 }
 
 fn row(
     family: &str,
     planner: ComfortPlannerKind,
-    answers: &[Option<ComfortPlan>],
-    random: &[Option<ComfortPlan>],
+    answers: &[Vec<ComfortPlan>],
+    baseline: &[Option<RunMeans>],
     ceilings: &[Option<f64>],
     ms: f64,
 ) -> Row {
-    let answered: Vec<(&ComfortPlan, &ComfortPlan, Option<f64>)> = answers
+    let answered: Vec<(RunMeans, RunMeans, Option<f64>)> = answers
         .iter()
-        .zip(random)
+        .zip(baseline)
         .zip(ceilings)
-        .filter_map(|((a, r), c)| Some((a.as_ref()?, r.as_ref()?, *c)))
+        .filter_map(|((a, r), c)| Some((RunMeans::of(a)?, (*r)?, *c)))
         .collect();
-    let pairs: Vec<(&ComfortPlan, &ComfortPlan)> =
-        answered.iter().map(|(a, r, _)| (*a, *r)).collect();
-    let ceiling = mean_ceiling(&answered);
-    let mean = |f: &dyn Fn(&(&ComfortPlan, &ComfortPlan)) -> f64| {
-        pairs.iter().map(f).sum::<f64>() / pairs.len().max(1) as f64
+    let ceilings: Option<Vec<f64>> = answered.iter().map(|(_, _, c)| *c).collect();
+    let mean = |f: &dyn Fn(&RunMeans, &RunMeans) -> f64| {
+        answered.iter().map(|(a, r, _)| f(a, r)).sum::<f64>() / answered.len().max(1) as f64
     };
-    let (m, p) = (mean(&|(a, _)| a.muscular), mean(&|(a, _)| a.peripersonal));
-    let (rm, rp) = (mean(&|(_, r)| r.muscular), mean(&|(_, r)| r.peripersonal));
+    let (m, p) = (mean(&|a, _| a.muscular), mean(&|a, _| a.peripersonal));
+    let (rm, rp) = (mean(&|_, r| r.muscular), mean(&|_, r| r.peripersonal));
+    let ceiling = ceilings
+        .filter(|c| !c.is_empty())
+        .map(|c| c.iter().sum::<f64>() / c.len() as f64);
     Row {
         family: family.to_owned(),
         planner: planner.name().to_owned(),
-        operations: pairs.len(),
+        operations: answered.len(),
         muscular: m,
         peripersonal: p,
         muscular_normalised: m / rm,
         peripersonal_normalised: p / rp,
-        muscular_mean_ratio: mean(&|(a, r)| a.muscular / r.muscular),
-        peripersonal_mean_ratio: mean(&|(a, r)| a.peripersonal / r.peripersonal),
+        muscular_mean_ratio: mean(&|a, r| a.muscular / r.muscular),
+        peripersonal_mean_ratio: mean(&|a, r| a.peripersonal / r.peripersonal),
         muscular_ceiling: ceiling,
         muscular_ceiling_normalised: ceiling.map(|c| c / rm),
         thesis: thesis_values(family, planner),
         ms_per_operation: ms,
-        stable: pairs.iter().filter(|(a, _)| a.verdict.is_stable()).count(),
-        evaluations_per_operation: mean(&|(a, _)| a.evaluations as f64),
-        robot_unreachable_per_operation: mean(&|(a, _)| a.dropped.robot_ik as f64),
+        stable: answered.iter().filter(|(a, _, _)| a.stable).count(),
+        evaluations_per_operation: mean(&|a, _| a.evaluations),
+        robot_unreachable_per_operation: mean(&|a, _| a.robot_unreachable),
     }
-}
-
-/// The mean muscular ceiling of the answered operations, `None` when any is missing.
-fn mean_ceiling(answered: &[(&ComfortPlan, &ComfortPlan, Option<f64>)]) -> Option<f64> {
-    let ceilings: Vec<f64> = answered.iter().map(|(_, _, c)| *c).collect::<Option<_>>()?;
-    (!ceilings.is_empty()).then(|| ceilings.iter().sum::<f64>() / ceilings.len() as f64)
 }
 
 /// Table 7.1 beside the thesis' values.
@@ -1016,6 +1055,50 @@ mod tests {
                 );
             }
         }
+    }
+
+    /// The baseline is the mean of the random planner's runs on each operation; an operation
+    /// the random planner never answers is left out of every row.
+    #[test]
+    fn rows_normalise_by_the_mean_of_the_random_runs() {
+        let (settings, _, scene, operations, options) = first_operation("drilling");
+        let mut rng = ChaCha8Rng::seed_from_u64(3);
+        let plan = plan_operation(
+            &scene,
+            &operations[0],
+            &options[0],
+            &settings,
+            ComfortPlannerKind::Comfort,
+            &mut rng,
+        )
+        .unwrap()
+        .expect("an answer");
+        let with = |muscular: f64, peripersonal: f64| ComfortPlan {
+            muscular,
+            peripersonal,
+            ..plan.clone()
+        };
+        let plans: FamilyPlans = vec![
+            (
+                ComfortPlannerKind::Comfort,
+                vec![vec![with(8.0, 0.9)], vec![with(100.0, 5.0)]],
+                1.0,
+            ),
+            (
+                ComfortPlannerKind::Random,
+                vec![vec![with(1.0, 0.2), with(3.0, 0.4)], vec![]],
+                2.0,
+            ),
+        ];
+        let rows = family_rows("drilling", &plans, &[Some(40.0), Some(50.0)]);
+        let (comfort, random) = (&rows[0], &rows[1]);
+        assert_eq!((comfort.operations, random.operations), (1, 1));
+        assert!((comfort.muscular_normalised - 4.0).abs() < 1e-12);
+        assert!((comfort.peripersonal_normalised - 3.0).abs() < 1e-12);
+        assert!((random.muscular - 2.0).abs() < 1e-12);
+        assert!((random.muscular_normalised - 1.0).abs() < 1e-12);
+        assert_eq!(comfort.muscular_ceiling, Some(40.0));
+        assert!((comfort.muscular_ceiling_normalised.unwrap() - 20.0).abs() < 1e-12);
     }
 
     /// The starts are searched and climbed in parallel rounds, each attempt with its own generator
