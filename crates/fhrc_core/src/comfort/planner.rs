@@ -987,9 +987,13 @@ impl<'a> Search<'a> {
     }
 
     /// Postures whose tool reaches `tool` (in `base`): for each tool turn and body placement
-    /// facing the tool, the arm's inverse kinematics.
+    /// facing the tool, the arm's inverse kinematics, skipped where the grip lies beyond the
+    /// arm's reach bound ([`ReachBound`]; most random object poses put it there).
+    ///
+    /// [`ReachBound`]: crate::robot::ReachBound
     fn postures_reaching(&self, tool: &Isometry3<f64>, rng: &mut impl Rng) -> Vec<Posture> {
         let human = &self.scene.human;
+        let reach = human.chain().reach_bound();
         let rolls = self.tool_rolls(6, 0.0);
         let mut postures = Vec::new();
         for roll in rolls {
@@ -997,6 +1001,10 @@ impl<'a> Search<'a> {
             let grip = tool * turn.inverse() * self.tool_in_grip.inverse();
             for body in self.placements(&grip.translation.vector) {
                 let in_body = body.isometry(self.floor()).inverse() * grip;
+                let grip_point = Point3::from(in_body.translation.vector);
+                if reach.is_some_and(|r| !r.may_reach(&grip_point)) {
+                    continue;
+                }
                 let seed = human.working_posture();
                 if let Ok(solution) = human.ik().solve(&in_body, Some(&seed), rng) {
                     postures.push(Posture {
