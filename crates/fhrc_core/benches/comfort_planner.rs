@@ -4,7 +4,8 @@
 //! them in parallel), each operation planned over its grasp options as `fhrc experiment comfort`
 //! plans it. The baseline in the same run is the same planner with
 //! every candidate checked fully (collisions and the stability LP) before its comfort is compared.
-//! Prints a table: ms per operation for both, their ratio, and the mean comfort reached.
+//! Prints a table: ms per operation for both (the median of 5 interleaved passes, and their
+//! range), the ratio of the medians, and the mean comfort reached.
 
 use std::time::Instant;
 
@@ -63,23 +64,60 @@ fn main() {
         },
         ..settings.clone()
     };
-    println!("Comfort planner, ms per operation (target <= 100 ms; thesis 9.4 s), on every core");
     println!(
-        "{:<9} {:>14} {:>14} {:>8} {:>13} {:>13} {:>9}",
+        "Comfort planner, ms per operation (target <= 100 ms; thesis 9.4 s), on every core; \
+         median of {PASSES} interleaved passes, range in brackets"
+    );
+    println!(
+        "{:<9} {:>22} {:>22} {:>8} {:>13} {:>13} {:>9}",
         "family", "cheap first", "all checks", "ratio", "comfort", "comfort base", "answered"
     );
     for family in FAMILIES {
-        let fast = time_family(&settings, &bench, family);
-        let slow = time_family(&eager, &bench, family);
+        let mut fast = Vec::new();
+        let mut slow = Vec::new();
+        for _ in 0..PASSES {
+            fast.push(time_family(&settings, &bench, family));
+            slow.push(time_family(&eager, &bench, family));
+        }
+        let (fast_ms, slow_ms) = (Spread::of(&fast), Spread::of(&slow));
         println!(
-            "{:<9} {:>14.1} {:>14.1} {:>8.2} {:>13.2} {:>13.2} {:>9}",
+            "{:<9} {:>22} {:>22} {:>8.2} {:>13.2} {:>13.2} {:>9}",
             family,
-            fast.ms_per_operation,
-            slow.ms_per_operation,
-            slow.ms_per_operation / fast.ms_per_operation,
-            fast.mean_comfort,
-            slow.mean_comfort,
-            fast.answered,
+            fast_ms.to_string(),
+            slow_ms.to_string(),
+            slow_ms.median / fast_ms.median,
+            fast[0].mean_comfort,
+            slow[0].mean_comfort,
+            fast[0].answered,
         );
+    }
+}
+
+/// Passes per variant and family: this machine's timings of one build vary by up to a quarter
+/// from run to run, so one pass says little.
+const PASSES: usize = 5;
+
+/// Median and range of the ms per operation of several passes.
+struct Spread {
+    median: f64,
+    min: f64,
+    max: f64,
+}
+
+impl Spread {
+    fn of(passes: &[Timing]) -> Self {
+        let mut ms: Vec<f64> = passes.iter().map(|t| t.ms_per_operation).collect();
+        ms.sort_by(f64::total_cmp);
+        Self {
+            median: ms[ms.len() / 2],
+            min: ms[0],
+            max: ms[ms.len() - 1],
+        }
+    }
+}
+
+impl std::fmt::Display for Spread {
+    fn fmt(&self, f: &mut std::fmt::Formatter<'_>) -> std::fmt::Result {
+        write!(f, "{:.1} ({:.1}-{:.1})", self.median, self.min, self.max)
     }
 }
