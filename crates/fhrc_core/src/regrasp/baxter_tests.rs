@@ -566,7 +566,17 @@ fn closed_chain_search_reaches_another_ik_branch_of_the_goal_pose() {
     let board = held_board();
     let scene = &board.scene;
     let mut rng = ChaCha8Rng::seed_from_u64(21);
-    let settings = ClosedChainSettings::default();
+    // The default 50 ms wall-clock budget is for a regrasp's many searches; here the searches
+    // are ended by their sample cap, so the test does not fail on a loaded machine (CI runs
+    // tests in parallel on two cores, where 13 of 16 searches once ran out of their 50 ms).
+    let defaults = ClosedChainSettings::default();
+    let settings = ClosedChainSettings {
+        search: ClosedChainSearchSettings {
+            time_budget: 2.0,
+            ..defaults.search.clone()
+        },
+        ..defaults
+    };
     let (mut searched, mut failures) = (0, Vec::new());
     for _ in 0..16 {
         let (grasp, start_pose, start) = stable_bimanual_sample(&board, &mut rng);
