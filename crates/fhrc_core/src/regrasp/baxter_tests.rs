@@ -573,7 +573,7 @@ fn closed_chain_search_reaches_another_ik_branch_of_the_goal_pose() {
     let settings = ClosedChainSettings {
         search: ClosedChainSearchSettings {
             time_budget: 2.0,
-            ..defaults.search.clone()
+            ..defaults.search
         },
         ..defaults
     };
