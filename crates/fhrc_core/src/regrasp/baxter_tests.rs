@@ -628,6 +628,10 @@ fn closed_chain_search_reaches_another_ik_branch_of_the_goal_pose() {
 fn an_object_motion_that_must_end_at_another_ik_branch_is_searched_for_and_validates() {
     let board = held_board();
     let mut rng = ChaCha8Rng::seed_from_u64(22);
+    // As in the test above: the closed-chain search ends at its sample cap, not at the default
+    // 50 ms wall-clock budget, so a loaded machine does not change the outcome.
+    let mut sample_capped = MotionSettings::default();
+    sample_capped.closed_chain.search.time_budget = 2.0;
     let (mut planned, mut failures) = (0, Vec::new());
     for _ in 0..12 {
         let (grasp, start_pose, start) = stable_bimanual_sample(&board, &mut rng);
@@ -666,7 +670,7 @@ fn an_object_motion_that_must_end_at_another_ik_branch_is_searched_for_and_valid
             ),
             "the straight path reached another IK branch: {straight:?}"
         );
-        match plan(&MotionSettings::default(), &mut rng) {
+        match plan(&sample_capped, &mut rng) {
             Ok(motion) => {
                 validate_trajectory(&motion.trajectory, &board_spec(&board, &grasp)).unwrap();
                 let end = motion.trajectory.points.last().unwrap().positions;
