@@ -209,6 +209,7 @@ fn add_counts(joined: &mut StabilityMatrix, part: &StabilityMatrix) {
     joined.activated += part.activated;
     joined.blocked += part.blocked;
     joined.interpolated += part.interpolated;
+    joined.certified += part.certified;
 }
 
 /// The matrices of consecutive configuration chunks (same operations) as one.

@@ -109,10 +109,12 @@ pub struct Row {
     pub naive_problems: usize,
     /// Problems (QPs) Plan-Cont solved.
     pub containment_problems: usize,
-    /// Entries Plan-Cont inferred stable by containment (activated), unstable (blocked), and stable
-    /// between two operations the candidate holds (interpolated).
-    pub inferred: [usize; 3],
-    /// Entries Plan-Cont decided itself, by solving or between two operations (not by containment),
+    /// Entries Plan-Cont inferred stable by containment (activated), unstable (blocked), stable
+    /// between two operations the candidate holds (interpolated), and unstable by an earlier
+    /// operation's infeasibility certificate (certified).
+    pub inferred: [usize; 4],
+    /// Entries Plan-Cont decided itself, by solving, between two operations or by a certificate
+    /// (not by containment),
     /// summed over the operations: comparable with `fewest_solves`.
     pub containment_solves: usize,
     /// The fewest any pick order of Algorithm 4 could solve on this set, summed over the
@@ -196,7 +198,7 @@ pub fn run(settings: &Settings) -> Result<Vec<Row>, GraphError> {
                 speed_up_one_thread: 0.0,
                 naive_problems: 0,
                 containment_problems: 0,
-                inferred: [0, 0, 0],
+                inferred: [0; 4],
                 containment_solves: 0,
                 fewest_solves: 0,
                 problem_ceiling: 0.0,
@@ -226,6 +228,7 @@ pub fn run(settings: &Settings) -> Result<Vec<Row>, GraphError> {
                     cont_counts.activated,
                     cont_counts.blocked,
                     cont_counts.interpolated,
+                    cont_counts.certified,
                 ];
                 let start = Instant::now();
                 let graph = ContainmentGraph::build(&configs, &settings.sets.tolerance);
@@ -285,7 +288,7 @@ fn shortest_changes(
 /// The rows as markdown tables beside the thesis' (tables 6.2 and 6.3).
 pub fn format_table(rows: &[Row]) -> String {
     let mut table = String::from(
-        "| task | Qs | Plan-N table, s | Plan-Cont table, s | N / Cont | N / Cont, 1 thread | QPs N | QPs Cont | inferred stable / unstable / interpolated | decided Cont (fewest by containment) | ceiling N / Cont, QPs (Algorithm 4 alone) | same table | thesis Plan-N, s | thesis Plan-Cont, s | thesis N / Cont |\n\
+        "| task | Qs | Plan-N table, s | Plan-Cont table, s | N / Cont | N / Cont, 1 thread | QPs N | QPs Cont | inferred stable / unstable / interpolated / certified | decided Cont (fewest by containment) | ceiling N / Cont, QPs (Algorithm 4 alone) | same table | thesis Plan-N, s | thesis Plan-Cont, s | thesis N / Cont |\n\
          |---:|---:|---:|---:|---:|---:|---:|---:|---:|---:|---:|---|---:|---:|---:|\n",
     );
     for r in rows {
@@ -301,7 +304,7 @@ pub fn format_table(rows: &[Row]) -> String {
         );
         let _ = writeln!(
             table,
-            "| {} | {} | {:.3} | {:.3} | {:.1} | {:.1} | {} | {} | {} / {} / {} | {} ({}) | {:.1} | {} | {tn} | {tc} | {tr} |",
+            "| {} | {} | {:.3} | {:.3} | {:.1} | {:.1} | {} | {} | {} / {} / {} / {} | {} ({}) | {:.1} | {} | {tn} | {tc} | {tr} |",
             r.task,
             r.set_size,
             r.naive_table_s,
@@ -313,6 +316,7 @@ pub fn format_table(rows: &[Row]) -> String {
             r.inferred[0],
             r.inferred[1],
             r.inferred[2],
+            r.inferred[3],
             r.containment_solves,
             r.fewest_solves,
             r.problem_ceiling,
@@ -381,7 +385,7 @@ mod tests {
             speed_up_one_thread: 3.5,
             naive_problems: 10,
             containment_problems: 5,
-            inferred: [1, 2, 3],
+            inferred: [1, 2, 3, 4],
             containment_solves: 7,
             fewest_solves: 6,
             problem_ceiling: 5432.1,

@@ -24,6 +24,8 @@ pub struct TableCounts {
     pub blocked: usize,
     /// Entries inferred stable because the operation lies between two the candidate holds.
     pub interpolated: usize,
+    /// Entries inferred unstable by another operation's infeasibility certificate.
+    pub certified: usize,
 }
 
 /// The checks a table is built with.
@@ -79,6 +81,7 @@ pub fn stability_table(
         counts.activated += matrix.activated;
         counts.blocked += matrix.blocked;
         counts.interpolated += matrix.interpolated;
+        counts.certified += matrix.certified;
     }
     Ok((StableTable::new(candidates.len(), n, stable)?, counts))
 }

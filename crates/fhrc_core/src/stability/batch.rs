@@ -13,13 +13,13 @@ use super::contact_qp::PreparedContacts;
 use super::containment::{ContainmentGraph, ContainmentTolerance};
 use super::error::{StabilityError, require_finite};
 use super::find_stable::{
-    FoundStable, find_stable_configs_containment, find_stable_configs_guided_batch,
+    FoundStable, find_stable_configs_containment, find_stable_configs_guided_known,
     find_stable_configs_naive,
 };
 use super::grasp_lp::PreparedGrasp;
 use super::interpolation::{InterpolationOrder, interpolation_order};
 use super::options::{CheckOptions, GripLimits};
-use super::verdict::Verdict;
+use super::verdict::{UnstableReason, Verdict};
 use crate::task::{ModelledOperation, ObjectDescription};
 
 /// The verdicts of a batch, row-major `configuration x operation` (entry `c * operations + o`).
@@ -47,6 +47,10 @@ pub struct StabilityMatrix {
     /// Entries found stable without solving because the operation's wrenches lie between those of
     /// two operations the configuration is stable against ([`interpolation_order`]).
     pub interpolated: usize,
+    /// Entries found unstable without solving because the infeasibility certificate of one of the
+    /// configuration's earlier solves also proves a wrench of the operation infeasible (Farkas'
+    /// lemma; the guided containment strategy only).
+    pub certified: usize,
 }
 
 impl StabilityMatrix {
@@ -197,6 +201,12 @@ pub fn check_contact_batch(
     for &o in &order.order {
         let w = &wrenches[o];
         let bracket = order.brackets[o];
+        let certified = certified_failures(&prepared, w, guided);
+        for (c, primitive) in certified.iter().enumerate() {
+            if let Some(primitive) = primitive {
+                matrix.record(c * n_ops + o, &certified_outcome(*primitive), false);
+            }
+        }
         // Checks `picks` (distinct configurations): those bracketed by two operations they hold
         // are stable without solving; the others are solved in parallel and recorded in order.
         let mut check_many = |picks: &[usize]| -> Result<Vec<bool>, StabilityError> {
@@ -225,9 +235,10 @@ pub fn check_contact_batch(
                 let stable = check_many(&all)?;
                 find_stable_configs_naive(configs.len(), |c| Ok::<_, StabilityError>(stable[c]))?
             }
-            Some(graph) if guided => find_stable_configs_guided_batch(
+            Some(graph) if guided => find_stable_configs_guided_known(
                 graph,
                 nearest_processed(&wrenches, o, &columns),
+                &certified.iter().map(Option::is_some).collect::<Vec<_>>(),
                 guided_width(),
                 &mut check_many,
             )?,
@@ -241,8 +252,37 @@ pub fn check_contact_batch(
         }
         matrix.activated += found.activated;
         matrix.blocked += found.blocked;
+        matrix.certified += found.known;
     }
     Ok(matrix)
+}
+
+/// For each configuration, a wrench of `w` that one of its earlier infeasible solves proves
+/// infeasible too (`PreparedContacts::certified_failure`); all `None` unless `enabled`.
+fn certified_failures(
+    prepared: &[PreparedContacts],
+    w: &[Vector6<f64>],
+    enabled: bool,
+) -> Vec<Option<usize>> {
+    if !enabled {
+        return vec![None; prepared.len()];
+    }
+    prepared
+        .par_iter()
+        .map(|p| p.certified_failure(w))
+        .collect()
+}
+
+/// The outcome of an entry proved unstable at `primitive` by an earlier solve's certificate.
+fn certified_outcome(primitive: usize) -> ConicOutcome {
+    ConicOutcome {
+        verdict: Verdict::Unstable {
+            failing_primitive: Some(primitive),
+            reason: UnstableReason::ContactInfeasible,
+        },
+        margin: f64::NEG_INFINITY,
+        solved: 0,
+    }
 }
 
 /// The verdicts of the processed operation (`columns`: operation and verdicts) whose primitive

@@ -45,7 +45,27 @@ pub struct PreparedContacts {
     at_rest: bool,
     /// The QP's verdict under a zero operation wrench (the weight alone), solved once.
     rest: Option<Result<(), UnstableReason>>,
+    /// Infeasibility certificates of the solves found infeasible so far (at most
+    /// `MAX_CERTIFICATES`).
+    certificates: Vec<Certificate>,
 }
+
+/// A Farkas certificate of one infeasible solve of Eq. 4.3: clarabel's dual `z` of the equality rows
+/// `G h = -w_ext` (`lambda`), and `lambda . w_ext` of that solve.
+///
+/// clarabel solves `A x + s = b`, `s` in the cone `K`, and reports primal infeasibility with a `z`
+/// such that `A^T z = 0`, `z` in the dual cone and `b^T z < 0`. The wrench enters only `b`'s first
+/// six entries, `-w_ext`; so for another wrench `w'`, `b'^T z = b^T z + lambda . (w_ext - w'_ext)`,
+/// and when `lambda . w'_ext >= lambda . w_ext` the same `z` proves `w'` infeasible, at least as
+/// strongly as it proved `w_ext` (the same `A^T z`, a `b^T z` as negative or more).
+#[derive(Debug, Clone, Copy)]
+struct Certificate {
+    lambda: Vector6<f64>,
+    reached: f64,
+}
+
+/// Certificates kept per configuration (one per infeasible solve, the first ones).
+const MAX_CERTIFICATES: usize = 32;
 
 impl fmt::Debug for PreparedContacts {
     fn fmt(&self, f: &mut fmt::Formatter<'_>) -> fmt::Result {
@@ -121,6 +141,7 @@ impl PreparedContacts {
             force_model: options.force_model,
             at_rest: options.checks_rest(),
             rest: None,
+            certificates: Vec::new(),
         })
     }
 
@@ -151,11 +172,34 @@ impl PreparedContacts {
         solver.solve();
         match solver.solution.status {
             SolverStatus::Solved | SolverStatus::AlmostSolved => Ok(2.0 * solver.solution.obj_val),
-            SolverStatus::PrimalInfeasible | SolverStatus::AlmostPrimalInfeasible => {
+            SolverStatus::PrimalInfeasible => {
+                let certificate = certificate_of(&solver.solution.z, &self.b, &w_ext);
+                if self.certificates.len() < MAX_CERTIFICATES {
+                    self.certificates.extend(certificate);
+                }
                 Err(UnstableReason::ContactInfeasible)
             }
+            SolverStatus::AlmostPrimalInfeasible => Err(UnstableReason::ContactInfeasible),
             _ => Err(UnstableReason::Inconclusive),
         }
+    }
+
+    /// A wrench of `wrenches` (object frame, about its origin) that a certificate of an earlier
+    /// infeasible solve of this configuration proves infeasible too ([`Certificate`]), without
+    /// solving: the first such index, or `None`.
+    ///
+    /// # Complexity
+    /// O(wrenches x certificates) dot products.
+    pub(crate) fn certified_failure(&self, wrenches: &[Vector6<f64>]) -> Option<usize> {
+        if self.certificates.is_empty() {
+            return None;
+        }
+        wrenches.iter().position(|w| {
+            let w_ext = self.external.apply(w);
+            self.certificates
+                .iter()
+                .any(|c| c.lambda.dot(&w_ext) >= c.reached)
+        })
     }
 
     /// Eq. 4.3 under every wrench of `wrenches`, stopping at the first failure. A stable verdict has
@@ -202,6 +246,21 @@ impl PreparedContacts {
         }
         Ok(outcome)
     }
+}
+
+/// The certificate of an infeasible solve from clarabel's dual `z` and right-hand side `b`; `None`
+/// unless it is finite and `b^T z < 0` (so a sign convention other than [`Certificate`]'s is never
+/// trusted).
+fn certificate_of(z: &[f64], b: &[f64], w_ext: &Vector6<f64>) -> Option<Certificate> {
+    if z.len() < 6 {
+        return None;
+    }
+    let lambda = Vector6::from_iterator(z.iter().take(6).copied());
+    let farkas: f64 = z.iter().zip(b).map(|(z, b)| z * b).sum();
+    (farkas.is_finite() && farkas < 0.0 && lambda.norm() > 0.0).then(|| Certificate {
+        lambda,
+        reached: lambda.dot(w_ext),
+    })
 }
 
 /// The contact check of Eq. 4.3 for one configuration and one operation under `options`
@@ -550,6 +609,44 @@ mod tests {
         assert!(
             stable > total / 10 && stable < total * 9 / 10,
             "{stable} of {total}"
+        );
+    }
+
+    /// A certificate proves only infeasible wrenches infeasible (checked by solving each), on
+    /// random sets with and without a grasp, and it proves some.
+    #[test]
+    fn certified_failures_are_infeasible_when_solved() {
+        let mut rng = ChaCha8Rng::seed_from_u64(23);
+        let (object, limits) = (Board::default().object(), GripLimits::thesis());
+        let (mut certified, mut infeasible) = (0, 0);
+        for k in 0..60 {
+            let mut config = random_config(&mut rng);
+            if k % 2 == 0 {
+                let grasp = Isometry3::translation(0.3, 0.0, 0.0);
+                config.grasps.push((crate::stability::Side::Left, grasp));
+            }
+            let options = CheckOptions::default();
+            let mut prepared = PreparedContacts::new(&config, &object, &limits, &options).unwrap();
+            let random_wrench = |rng: &mut ChaCha8Rng| {
+                Vector6::from_fn(|r, _| rng.random_range(-8.0..8.0) * if r < 3 { 4.0 } else { 1.0 })
+            };
+            for _ in 0..6 {
+                let _ = prepared.solve(&random_wrench(&mut rng)).unwrap();
+            }
+            for _ in 0..30 {
+                let w = random_wrench(&mut rng);
+                let proved = prepared.certified_failure(&[w]).is_some();
+                let solved = prepared.solve(&w).unwrap();
+                infeasible += usize::from(solved.is_err());
+                if proved {
+                    certified += 1;
+                    assert!(solved.is_err(), "{config:?} {w:?}: certified but feasible");
+                }
+            }
+        }
+        assert!(
+            certified > infeasible / 10,
+            "{certified} certified of {infeasible} infeasible"
         );
     }
 }

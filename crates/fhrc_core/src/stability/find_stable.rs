@@ -21,6 +21,9 @@ pub struct FoundStable {
     /// Number of configurations found unstable through an unstable configuration that contains
     /// them (Property 2, blocking).
     pub blocked: usize,
+    /// Number of configurations whose instability was known before the search (not solved; see
+    /// [`find_stable_configs_guided_known`]).
+    pub known: usize,
 }
 
 /// Algorithm 3 (Naive Stability Check): `check(i)` for every configuration `i` in `0..count`.
@@ -38,6 +41,7 @@ pub fn find_stable_configs_naive<E>(
         solved: count,
         activated: 0,
         blocked: 0,
+        known: 0,
     })
 }
 
@@ -233,6 +237,27 @@ pub fn find_stable_configs_guided_batch<E>(
     graph: &ContainmentGraph,
     prior: Option<&[bool]>,
     width: usize,
+    check_many: impl FnMut(&[usize]) -> Result<Vec<bool>, E>,
+) -> Result<FoundStable, E> {
+    let unknown = vec![false; graph.len()];
+    find_stable_configs_guided_known(graph, prior, &unknown, width, check_many)
+}
+
+/// [`find_stable_configs_guided_batch`] when some configurations are known to be unstable before
+/// the search (`known_unstable[i]`, e.g. proved by another operation's infeasibility certificate):
+/// they are decided first, with every remaining configuration they contain (Property 2, counted
+/// as blocked), and the guided search decides the rest.
+///
+/// Exactness: with a `known_unstable` that marks only unstable configurations and a `check_many`
+/// monotone under containment, the result equals Algorithm 3's.
+///
+/// # Complexity
+/// As [`find_stable_configs_guided_batch`], plus O(edges) for the known ones.
+pub fn find_stable_configs_guided_known<E>(
+    graph: &ContainmentGraph,
+    prior: Option<&[bool]>,
+    known_unstable: &[bool],
+    width: usize,
     mut check_many: impl FnMut(&[usize]) -> Result<Vec<bool>, E>,
 ) -> Result<FoundStable, E> {
     let count = graph.len();
@@ -244,6 +269,14 @@ pub fn find_stable_configs_guided_batch<E>(
     };
     let mut remaining = Remaining::new(count);
     let mut counts = Counts::new(graph);
+    for q in (0..count).filter(|&q| known_unstable.get(q) == Some(&true)) {
+        if take(&mut remaining, &mut counts, graph, q) {
+            found.known += 1;
+            for &s in graph.successors(q) {
+                found.blocked += usize::from(take(&mut remaining, &mut counts, graph, s));
+            }
+        }
+    }
     let mut excluded = vec![false; count];
     let mut stable_solved = 0;
     let mut record = PriorRecord::default();
@@ -430,6 +463,39 @@ mod guided_tests {
                 }
             }
         }
+    }
+
+    #[test]
+    fn known_unstable_configurations_are_decided_first_and_block_what_they_contain() {
+        let mut rng = ChaCha8Rng::seed_from_u64(5);
+        let mut known_total = 0;
+        for _ in 0..50 {
+            let (configs, truth) = instance(&mut rng);
+            let graph = ContainmentGraph::build(&configs, &ContainmentTolerance::default());
+            let known: Vec<bool> = truth.iter().map(|s| !s && rng.random_bool(0.3)).collect();
+            let mut asked = Vec::new();
+            let found = find_stable_configs_guided_known(&graph, None, &known, 2, |picks| {
+                asked.extend_from_slice(picks);
+                Ok::<_, ()>(picks.iter().map(|&i| truth[i]).collect())
+            })
+            .unwrap();
+            assert_eq!(found.stable, truth);
+            assert_eq!(
+                found.solved + found.activated + found.blocked + found.known,
+                configs.len()
+            );
+            for (i, _) in known.iter().enumerate().filter(|(_, k)| **k) {
+                assert!(!asked.contains(&i), "known {i} was solved");
+                for &s in graph.successors(i) {
+                    assert!(
+                        !asked.contains(&s),
+                        "{s}, contained in known {i}, was solved"
+                    );
+                }
+            }
+            known_total += found.known;
+        }
+        assert!(known_total > 0);
     }
 
     #[test]

@@ -44,7 +44,8 @@ pub use error::StabilityError;
 pub use external_wrench::ExternalWrench;
 pub use find_stable::{
     FoundStable, fewest_containment_solves, find_stable_configs_containment,
-    find_stable_configs_guided, find_stable_configs_guided_batch, find_stable_configs_naive,
+    find_stable_configs_guided, find_stable_configs_guided_batch, find_stable_configs_guided_known,
+    find_stable_configs_naive,
 };
 pub use grasp_lp::{PreparedGrasp, QUANTITIES, WrenchMargin};
 pub use interpolation::{InterpolationOrder, interpolation_order};
