@@ -10,7 +10,7 @@ use serde::{Deserialize, Serialize};
 
 use super::error::{ComfortError, require_finite};
 use super::strength::{HumanStrength, ScaledStrength};
-use crate::robot::{FixedChain, IkSettings, IkSolver, RobotModel};
+use crate::robot::{FixedChain, IkSettings, IkSolver, ReachBound, RobotModel};
 use crate::task::OperationType;
 
 /// Joints of the human arm model.
@@ -393,6 +393,8 @@ pub struct HumanArm {
     settings: HumanModelSettings,
     /// Link indices of the shoulder, elbow, wrist and fingertip frames.
     joint_links: [usize; 4],
+    /// Where the grip can be in the body frame (`None` if the chain has no bound).
+    reach: Option<ReachBound>,
 }
 
 /// Inverse kinematics settings for the arm: the grip within 0.1 mm and 1 mrad, so that a tool
@@ -428,6 +430,7 @@ impl HumanArm {
         Ok(Self {
             person: person.clone(),
             model,
+            reach: chain.reach_bound(),
             chain,
             ik,
             strength: strength.scaled_for(person.mass, person.height),
@@ -459,6 +462,12 @@ impl HumanArm {
     /// The body -> grip chain.
     pub fn chain(&self) -> &FixedChain<HUMAN_ARM_DOF> {
         &self.chain
+    }
+
+    /// Whether the grip may reach `point` (body frame; [`ReachBound`]): `false` only where no
+    /// joint angles put it there, so the inverse kinematics can be skipped.
+    pub fn may_reach(&self, point: &Point3<f64>) -> bool {
+        self.reach.is_none_or(|r| r.may_reach(point))
     }
 
     /// Inverse kinematics of the grip in the body frame.

@@ -993,7 +993,6 @@ impl<'a> Search<'a> {
     /// [`ReachBound`]: crate::robot::ReachBound
     fn postures_reaching(&self, tool: &Isometry3<f64>, rng: &mut impl Rng) -> Vec<Posture> {
         let human = &self.scene.human;
-        let reach = human.chain().reach_bound();
         let rolls = self.tool_rolls(6, 0.0);
         let mut postures = Vec::new();
         for roll in rolls {
@@ -1002,7 +1001,7 @@ impl<'a> Search<'a> {
             for body in self.placements(&grip.translation.vector) {
                 let in_body = body.isometry(self.floor()).inverse() * grip;
                 let grip_point = Point3::from(in_body.translation.vector);
-                if reach.is_some_and(|r| !r.may_reach(&grip_point)) {
+                if !human.may_reach(&grip_point) {
                     continue;
                 }
                 let seed = human.working_posture();
