@@ -110,7 +110,8 @@ pub struct Row {
     /// Problems (QPs) Plan-Cont solved.
     pub containment_problems: usize,
     /// Entries Plan-Cont inferred stable by containment (activated), unstable (blocked), stable
-    /// between two operations the candidate holds (interpolated), and unstable by an earlier
+    /// between two operations the candidate holds or in the hull of the wrenches it holds
+    /// (interpolated), and unstable by an earlier
     /// operation's infeasibility certificate (certified).
     pub inferred: [usize; 4],
     /// Entries Plan-Cont decided itself, by solving, between two operations or by a certificate

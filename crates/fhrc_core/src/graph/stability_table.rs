@@ -22,7 +22,8 @@ pub struct TableCounts {
     pub activated: usize,
     /// Entries inferred unstable by containment.
     pub blocked: usize,
-    /// Entries inferred stable because the operation lies between two the candidate holds.
+    /// Entries inferred stable because the operation lies between two the candidate holds, or in
+    /// the hull of the wrenches it holds.
     pub interpolated: usize,
     /// Entries inferred unstable by another operation's infeasibility certificate.
     pub certified: usize,

@@ -45,7 +45,8 @@ pub struct StabilityMatrix {
     /// Entries found unstable by containment (Algorithm 4, Property 2) without solving.
     pub blocked: usize,
     /// Entries found stable without solving because the operation's wrenches lie between those of
-    /// two operations the configuration is stable against ([`interpolation_order`]).
+    /// two operations the configuration is stable against ([`interpolation_order`]), or in the
+    /// hull of wrenches it is known to resist (the guided containment strategy).
     pub interpolated: usize,
     /// Entries found unstable without solving because the infeasibility certificate of one of the
     /// configuration's earlier solves also proves a wrench of the operation infeasible (Farkas'
@@ -207,8 +208,9 @@ pub fn check_contact_batch(
                 matrix.record(c * n_ops + o, &certified_outcome(*primitive), false);
             }
         }
-        // Checks `picks` (distinct configurations): those bracketed by two operations they hold
-        // are stable without solving; the others are solved in parallel and recorded in order.
+        // Checks `picks` (distinct configurations): those bracketed by two operations they hold,
+        // or whose wrenches lie in the hull of wrenches they hold, are stable without solving; the
+        // others are solved in parallel and recorded in order.
         let mut check_many = |picks: &[usize]| -> Result<Vec<bool>, StabilityError> {
             let mut verdicts = vec![true; picks.len()];
             let mut solve: Vec<(usize, usize)> = Vec::with_capacity(picks.len());
@@ -219,6 +221,7 @@ pub fn check_contact_batch(
                     {
                         matrix.interpolated += 1;
                     }
+                    _ if guided && prepared[c].holds_by_hull(w) => matrix.interpolated += 1,
                     _ => solve.push((k, c)),
                 }
             }
@@ -246,6 +249,11 @@ pub fn check_contact_batch(
                 find_stable_configs_containment(graph, rng, |c| Ok(check_many(&[c])?[0]))?
             }
         };
+        if guided {
+            for (c, _) in found.stable.iter().enumerate().filter(|(_, s)| **s) {
+                prepared[c].record_held(w);
+            }
+        }
         columns.push((o, found.stable.clone()));
         for (c, stable) in found.stable.iter().enumerate() {
             matrix.stable[c * n_ops + o] = *stable;

@@ -24,6 +24,7 @@ use super::configuration::{ContactConfiguration, ContactPoint, checked_pose};
 use super::conic_model::{ConicOutcome, first_failure, is_zero, operation_wrenches};
 use super::error::{StabilityError, require_finite};
 use super::external_wrench::ExternalWrench;
+use super::hull::in_hull;
 use super::options::{CheckOptions, FrictionModel, GripLimits};
 use super::verdict::{UnstableReason, Verdict};
 use crate::task::{ModelledOperation, ObjectDescription};
@@ -48,7 +49,15 @@ pub struct PreparedContacts {
     /// Infeasibility certificates of the solves found infeasible so far (at most
     /// `MAX_CERTIFICATES`).
     certificates: Vec<Certificate>,
+    /// External wrenches (with the weight) the configuration is known to resist (at most
+    /// `MAX_HELD`).
+    held: Vec<Vector6<f64>>,
+    /// Whether the configuration has no grasp: then the wrenches it resists form a convex cone.
+    conic: bool,
 }
+
+/// Resisted wrenches kept per configuration (the first ones).
+const MAX_HELD: usize = 64;
 
 /// A Farkas certificate of one infeasible solve of Eq. 4.3: clarabel's dual `z` of the equality rows
 /// `G h = -w_ext` (`lambda`), and `lambda . w_ext` of that solve.
@@ -142,6 +151,8 @@ impl PreparedContacts {
             at_rest: options.checks_rest(),
             rest: None,
             certificates: Vec::new(),
+            held: Vec::new(),
+            conic: config.grasps.is_empty(),
         })
     }
 
@@ -200,6 +211,31 @@ impl PreparedContacts {
                 .iter()
                 .any(|c| c.lambda.dot(&w_ext) >= c.reached)
         })
+    }
+
+    /// Records that the configuration resists every wrench of `wrenches` (object frame, about its
+    /// origin), solved or inferred, for [`Self::holds_by_hull`].
+    pub(crate) fn record_held(&mut self, wrenches: &[Vector6<f64>]) {
+        for w in wrenches {
+            if self.held.len() < MAX_HELD {
+                self.held.push(self.external.apply(w));
+            }
+        }
+    }
+
+    /// Whether every wrench of `wrenches` (object frame, about its origin), with the weight, is a
+    /// convex combination of wrenches the configuration is known to resist ([`Self::record_held`]),
+    /// or a non-negative one when it has no grasp: then it resists them too, without solving. The
+    /// forces Eq. 4.3 allows form a convex set (a convex cone without grip boxes), mapped linearly
+    /// to the wrenches they balance, so the balanced wrenches form one too.
+    ///
+    /// # Complexity
+    /// One non-negative least squares ([`in_hull`]) per wrench until one fails.
+    pub(crate) fn holds_by_hull(&self, wrenches: &[Vector6<f64>]) -> bool {
+        !self.held.is_empty()
+            && wrenches
+                .iter()
+                .all(|w| in_hull(&self.held, &self.external.apply(w), !self.conic))
     }
 
     /// Eq. 4.3 under every wrench of `wrenches`, stopping at the first failure. A stable verdict has
@@ -648,5 +684,46 @@ mod tests {
             certified > infeasible / 10,
             "{certified} certified of {infeasible} infeasible"
         );
+    }
+
+    /// Combinations of resisted wrenches are inferred held, and are feasible when solved; with a
+    /// grasp only convex ones are.
+    #[test]
+    fn wrenches_in_the_hull_of_held_ones_are_feasible_when_solved() {
+        let mut rng = ChaCha8Rng::seed_from_u64(29);
+        let (object, limits) = (Board::default().object(), GripLimits::thesis());
+        let mut inferred = 0;
+        for k in 0..60 {
+            let mut config = random_config(&mut rng);
+            if k % 2 == 0 {
+                let grasp = Isometry3::translation(0.3, 0.0, 0.0);
+                config.grasps.push((crate::stability::Side::Left, grasp));
+            }
+            let options = CheckOptions::default();
+            let mut prepared = PreparedContacts::new(&config, &object, &limits, &options).unwrap();
+            let mut held = Vec::new();
+            for _ in 0..12 {
+                let w = Vector6::from_fn(|_, _| rng.random_range(-3.0..3.0));
+                if prepared.solve(&w).unwrap().is_ok() {
+                    prepared.record_held(&[w]);
+                    held.push(w);
+                }
+            }
+            for _ in 0..10 {
+                let weights: Vec<f64> = held.iter().map(|_| rng.random_range(0.0..1.0)).collect();
+                let total = weights.iter().sum::<f64>().max(1e-9);
+                let scale = if rng.random_bool(0.5) { 1.0 } else { 1.5 };
+                let w: Vector6<f64> = held
+                    .iter()
+                    .zip(&weights)
+                    .map(|(h, x)| h * (*x * scale / total))
+                    .sum();
+                if prepared.holds_by_hull(&[w]) {
+                    inferred += 1;
+                    assert!(prepared.solve(&w).unwrap().is_ok(), "{config:?} {w:?}");
+                }
+            }
+        }
+        assert!(inferred > 50, "{inferred} inferred");
     }
 }

@@ -26,6 +26,7 @@ mod external_wrench;
 mod find_stable;
 mod from_arm;
 mod grasp_lp;
+mod hull;
 mod interpolation;
 mod minimax_lp;
 mod options;
