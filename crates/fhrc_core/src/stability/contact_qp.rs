@@ -648,21 +648,31 @@ mod tests {
         );
     }
 
+    /// A [`random_config`], with a grasp at the board's +x end when `grasped`, prepared with the
+    /// default options.
+    fn prepared_random(
+        rng: &mut ChaCha8Rng,
+        grasped: bool,
+    ) -> (ContactConfiguration, PreparedContacts) {
+        let mut config = random_config(rng);
+        if grasped {
+            let grasp = Isometry3::translation(0.3, 0.0, 0.0);
+            config.grasps.push((crate::stability::Side::Left, grasp));
+        }
+        let (object, limits) = (Board::default().object(), GripLimits::thesis());
+        let options = CheckOptions::default();
+        let prepared = PreparedContacts::new(&config, &object, &limits, &options).unwrap();
+        (config, prepared)
+    }
+
     /// A certificate proves only infeasible wrenches infeasible (checked by solving each), on
     /// random sets with and without a grasp, and it proves some.
     #[test]
     fn certified_failures_are_infeasible_when_solved() {
         let mut rng = ChaCha8Rng::seed_from_u64(23);
-        let (object, limits) = (Board::default().object(), GripLimits::thesis());
         let (mut certified, mut infeasible) = (0, 0);
         for k in 0..60 {
-            let mut config = random_config(&mut rng);
-            if k % 2 == 0 {
-                let grasp = Isometry3::translation(0.3, 0.0, 0.0);
-                config.grasps.push((crate::stability::Side::Left, grasp));
-            }
-            let options = CheckOptions::default();
-            let mut prepared = PreparedContacts::new(&config, &object, &limits, &options).unwrap();
+            let (config, mut prepared) = prepared_random(&mut rng, k % 2 == 0);
             let random_wrench = |rng: &mut ChaCha8Rng| {
                 Vector6::from_fn(|r, _| rng.random_range(-8.0..8.0) * if r < 3 { 4.0 } else { 1.0 })
             };
@@ -691,16 +701,9 @@ mod tests {
     #[test]
     fn wrenches_in_the_hull_of_held_ones_are_feasible_when_solved() {
         let mut rng = ChaCha8Rng::seed_from_u64(29);
-        let (object, limits) = (Board::default().object(), GripLimits::thesis());
         let mut inferred = 0;
         for k in 0..60 {
-            let mut config = random_config(&mut rng);
-            if k % 2 == 0 {
-                let grasp = Isometry3::translation(0.3, 0.0, 0.0);
-                config.grasps.push((crate::stability::Side::Left, grasp));
-            }
-            let options = CheckOptions::default();
-            let mut prepared = PreparedContacts::new(&config, &object, &limits, &options).unwrap();
+            let (config, mut prepared) = prepared_random(&mut rng, k % 2 == 0);
             let mut held = Vec::new();
             for _ in 0..12 {
                 let w = Vector6::from_fn(|_, _| rng.random_range(-3.0..3.0));
