@@ -92,6 +92,9 @@ fn nnls(a: &DMatrix<f64>, b: &DVector<f64>, max_steps: usize) -> Option<DVector<
 /// The least-squares solution on the `passive` columns (zero elsewhere).
 fn least_squares_on(a: &DMatrix<f64>, b: &DVector<f64>, passive: &[bool]) -> Option<DVector<f64>> {
     let columns: Vec<usize> = (0..a.ncols()).filter(|&j| passive[j]).collect();
+    if columns.is_empty() {
+        return Some(DVector::zeros(a.ncols()));
+    }
     let sub = a.select_columns(&columns);
     let solved = sub.svd(true, true).solve(b, 1e-12).ok()?;
     let mut s = DVector::zeros(a.ncols());
